@@ -1,0 +1,62 @@
+"""The per-step record of one closed-loop run: what metrics and reports are computed from.
+
+One row per simulation step (``dt``), arrays padded over agents with a validity mask. Stored as
+one compressed ``log.npz``; ``RunLog.load`` reads it back exactly.
+"""
+from __future__ import annotations
+
+from dataclasses import dataclass, fields
+from pathlib import Path
+
+import numpy as np
+
+# ego_mode values
+MODE_PLANNER = 0  # the planner under test drives
+MODE_EXPERT = 1  # SUMO's expert driver drives (expert runs, takeover recovery)
+
+
+@dataclass(frozen=True)
+class RunLog:
+    dt: float  # [s] simulation step
+    t: np.ndarray  # (T,) [s]
+    ego_xy: np.ndarray  # (T, 2) [m] box centre
+    ego_yaw: np.ndarray  # (T,) [rad]
+    ego_v: np.ndarray  # (T,) [m/s]
+    ego_a: np.ndarray  # (T,) [m/s^2] longitudinal
+    ego_steer: np.ndarray  # (T,) [rad]
+    ego_mode: np.ndarray  # (T,) int8, MODE_*
+    ego_length: float  # [m]
+    ego_width: float  # [m]
+    offroad_m: np.ndarray  # (T,) [m] how far the worst ego box corner lies outside the drivable area (0 inside)
+    speed_limit: np.ndarray  # (T,) [m/s] of the lane under the ego
+    agents_uid: np.ndarray  # (T, N) int32 index into agent_names, -1 invalid
+    agents_kind: np.ndarray  # (T, N) int8 AgentKind
+    agents_xy: np.ndarray  # (T, N, 2) [m] box centre
+    agents_yaw: np.ndarray  # (T, N) [rad]
+    agents_v: np.ndarray  # (T, N) [m/s]
+    agents_length: np.ndarray  # (T, N) [m]
+    agents_width: np.ndarray  # (T, N) [m]
+    agents_valid: np.ndarray  # (T, N) bool
+    agent_names: np.ndarray  # (U,) str, SUMO ids
+    route_xy: np.ndarray  # (M, 2) [m] route centerline
+    route_s: np.ndarray  # (M,) [m]
+    plan_xy: np.ndarray  # (T, H, 2) [m] the plan made at this step (nan rows on non-planning steps)
+    plan_ms: np.ndarray  # (T,) [ms] planner wall time, nan on non-planning steps
+    plan_status: np.ndarray  # (T,) str, '' on non-planning steps
+
+    @property
+    def n_steps(self) -> int:
+        return int(self.t.shape[0])
+
+    def save(self, path: str | Path) -> None:
+        arrays = {f.name: np.asarray(getattr(self, f.name)) for f in fields(self)}
+        np.savez_compressed(path, **arrays)
+
+    @staticmethod
+    def load(path: str | Path) -> "RunLog":
+        with np.load(path, allow_pickle=False) as z:
+            kw = {}
+            for f in fields(RunLog):
+                v = z[f.name]
+                kw[f.name] = float(v) if f.name in ("dt", "ego_length", "ego_width") else v
+        return RunLog(**kw)
