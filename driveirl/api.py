@@ -91,11 +91,11 @@ class Lane:
 
 @dataclass(frozen=True)
 class Signal:
-    """A traffic-light controlled stop line on a lane, with its current state."""
+    """A traffic-light controlled stop line ahead of the ego, with its current state."""
 
-    lane_id: str  # the incoming lane that the stop line ends
+    tls_id: str  # traffic-light (controller) id
     stop_xy: np.ndarray  # (2,) [m] centre of the stop line
-    state: str  # 'r', 'y', 'g' (SUMO's 'G'/'g' both map to 'g', 'u'/'o' to 'g')
+    state: str  # 'r' (also red-yellow and stop-then-go), 'y' or 'g' (also signal off)
     route_s: float = float("nan")  # [m] arc position on the ego route, nan when not on it
 
 

@@ -1,0 +1,81 @@
+"""`cosim` command line. Exit codes: 0 run completed (takeovers are results), 2 bad input
+(one line naming the file and field), 1 internal failure."""
+from __future__ import annotations
+
+import argparse
+import sys
+from pathlib import Path
+
+
+class UsageError(Exception):
+    pass
+
+
+def _cmd_run(args) -> int:
+    from cosim.run import default_out_dir, run_scenario, summary_table
+    from cosim.scenario import load_scenario
+
+    overrides = {}
+    if args.seed is not None:
+        overrides["seed"] = args.seed
+    if args.duration is not None:
+        overrides["duration_s"] = args.duration
+    sc = load_scenario(args.scenario, overrides)
+    planner = args.planner or sc.planner.name
+    options = dict(sc.planner.options) if planner == sc.planner.name else {}
+    if args.no_safety_filter:
+        if planner != "driveirl":
+            raise UsageError("--no-safety-filter applies to --planner driveirl only")
+        options["safety_filter"] = False
+    out_dir = Path(args.out) if args.out else (Path(sc.outputs.dir) if sc.outputs.dir else default_out_dir(sc, planner))
+    record = run_scenario(sc, planner, options, out_dir, gui=args.gui)
+    print(summary_table(record))
+    print(f"wrote {out_dir}")
+    return 0
+
+
+def _cmd_networks(args) -> int:
+    from cosim.networks import build_all
+
+    for path in build_all():
+        print(f"built {path}")
+    return 0
+
+
+def build_parser() -> argparse.ArgumentParser:
+    p = argparse.ArgumentParser(prog="cosim", description="closed-loop SUMO co-simulation for the DriveIRL planner")
+    sub = p.add_subparsers(dest="command", required=True)
+    r = sub.add_parser("run", help="run one scenario in closed loop and print its metrics")
+    r.add_argument("scenario", help="scenario YAML file")
+    r.add_argument("--planner", help="driveirl | idm | constant_speed | expert | module:Class (default: the scenario's)")
+    r.add_argument("--seed", type=int, help="override the scenario seed")
+    r.add_argument("--duration", type=float, help="override duration_s [s]")
+    r.add_argument("--no-safety-filter", action="store_true", help="DriveIRL without its safety filter")
+    r.add_argument("--out", help="output folder (default results/runs/<scenario>/<timestamp>_<planner>_seed<N>)")
+    r.add_argument("--gui", action="store_true", help="show the run in sumo-gui (socket TraCI)")
+    r.set_defaults(func=_cmd_run)
+    n = sub.add_parser("networks", help="network tools")
+    nsub = n.add_subparsers(dest="networks_command", required=True)
+    b = nsub.add_parser("build", help="rebuild every network from its plain-XML sources")
+    b.set_defaults(func=_cmd_networks)
+    return p
+
+
+def main(argv: list[str] | None = None) -> int:
+    from cosim.scenario import ScenarioError
+    from cosim.sumo.mapping import RouteError
+    from driveirl.registry import PlannerLoadError
+
+    args = build_parser().parse_args(argv)
+    try:
+        return args.func(args)
+    except (ScenarioError, RouteError, PlannerLoadError, UsageError) as err:
+        print(f"cosim: error: {err}", file=sys.stderr)
+        return 2
+    except KeyboardInterrupt:
+        print("cosim: interrupted", file=sys.stderr)
+        return 130
+
+
+if __name__ == "__main__":
+    sys.exit(main())

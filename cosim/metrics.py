@@ -1,0 +1,574 @@
+"""Per-run metrics: pure, vectorised functions of a :class:`~cosim.runlog.RunLog` (no SUMO).
+
+Conventions: SI units, yaw [rad] counter-clockwise from +x, positions at box centres. "Ego
+frame" = origin at the ego box centre, +x along the ego yaw, +y to its left. Every check that
+is "at every step" runs over all logged steps, whoever drives (planner or SUMO expert during a
+takeover recovery); ``planner_mode_fraction`` in the output says how much of the run was the
+planner's.
+
+Low-level signals
+-----------------
+collisions
+    Separating-axis overlap (touching counts) of the ego box with every valid agent box at every
+    step. A *front* collision is one where the agent's centre has an ego-frame longitudinal
+    coordinate > 0 (the ego was not rear-ended). The paper counts front collisions only.
+min_ttc
+    At every step where the ego moves (v > 0.1 m/s), ego and every valid agent whose centre is
+    ahead (ego-frame x > 0) are projected at constant speed along their current headings at
+    t_k = k * 0.1 s, k = 0 .. 30 (horizon 3 s inclusive). TTC = the first t_k at which the
+    projected boxes overlap (0 if they overlap now); inf when none. Returns the per-step array
+    and its minimum [s].
+lead_gap
+    Per step, the bumper-to-bumper gap [m] to the nearest agent ahead (centre ego-frame x > 0)
+    whose box overlaps the ego's lateral corridor (for an aligned agent:
+    |y| < (w_ego + w_agent) / 2). Gap = (nearest agent corner x) - l_ego / 2, floored at 0;
+    inf when no agent. Tailgating = any step with gap < 1.5 m.
+comfort_signals
+    Savitzky-Golay (scipy.signal.savgol_filter, polyorder 2, window round(1.5 s / dt) made
+    odd = 15 samples at 0.1 s, shrunk to the log when shorter, mode "interp"), each signal a
+    *single-stage* derivative of a logged quantity (v, unwrapped yaw), never a derivative of a
+    derivative: a_lon = S'(v); jerk_lon = S''(v); yaw_rate = S'(yaw); yaw_accel = S''(yaw);
+    a_lat = S(v) * yaw_rate (centripetal); jerk_lat = d(a_lat)/dt = a_lon * yaw_rate +
+    S(v) * yaw_accel (product rule); jerk = hypot(jerk_lon, jerk_lat), the norm of the
+    derivative of the body-frame acceleration vector (a_lon, a_lat). Mode "interp" fits the
+    polynomial to the last full window at each end instead of padding, so no artificial steps
+    enter the ends (the known end-noise pitfall of jerk). The logged ``ego_a`` is *not* used.
+progress / route deviation
+    s = arc length of the projection of the ego centre onto the route centerline;
+    route_progress = s[-1] - s[0] [m]; route deviation = max Euclidean distance from the
+    ego centre to the route polyline [m].
+l2_with_yaw
+    Mean over the steps both logs share (matched by time, equal dt) of
+    ||xy - xy_expert|| + 2.5 * |wrap(yaw - yaw_expert)| [m + 2.5 rad].
+distance_driven
+    Sum of the step displacements of the ego centre [m].
+
+Paper category scores (each the mean of its boolean checks)
+-----------------------------------------------------------
+Safety   = mean(no front collision, max offroad_m <= 0.3 m, min TTC > 0.95 s, no gap < 1.5 m)
+Comfort  = mean(-4.05 < a_lon < 2.40, |a_lat| < 4.89, |yaw_rate| < 0.95, |yaw_accel| < 1.93,
+                |jerk_lon| < 4.13, |jerk| < 8.37), each bound holding at every step
+Progress = mean(route_progress > 1 m, max route deviation <= 4 m)
+
+nuPlan closed-loop score (as nuplan-devkit, departures in docs/metrics.md)
+-------------------------------------------------------------------------
+score = no_at_fault_collision * drivable_area * driving_direction * making_progress
+        * (5 * progress_ratio + 5 * ttc_within_bound + 4 * speed_limit + 2 * comfortable) / 16
+- no_at_fault_collision: 0 on any front collision, else 1.
+- drivable_area: 0 if offroad_m > 0.3 m at any step, else 1.
+- driving_direction: over every 1 s window, the progress along the route s[i] - s[i - 1 s];
+  with m = max(0, -min over windows): m < 2 m -> 1, 2 <= m < 6 m -> 0.5, m >= 6 m -> 0.
+- progress_ratio: ego route progress p vs expert route progress q (both projected on this log's
+  route): 0 if p < -2 m (with or without expert), else min(1, max(p, 2) / max(q, 2)), or 1
+  without an expert log.
+- making_progress: 0 if progress_ratio < 0.2, else 1.
+- ttc_within_bound: 1 if min TTC > 0.95 s (or no TTC event), else 0.
+- speed_limit: 1 - sum_i max(0, v_i - limit_i) * dt / (2.23 m/s * (t[-1] - t[0])), clipped to
+  [0, 1]; 1 for a zero-length log; steps with an unknown limit (nan or <= 0) never violate.
+- comfortable: 1 if all six comfort bounds hold, else 0.
+"""
+from __future__ import annotations
+
+import math
+from typing import NamedTuple
+
+import numpy as np
+from scipy.signal import savgol_filter
+
+from cosim.runlog import MODE_PLANNER, RunLog
+from driveirl.geometry import box_corners, boxes_overlap, interpolate_polyline, project_to_polyline, wrap_angle
+
+# ---- thresholds ---------------------------------------------------------------------------
+OFFROAD_THRESHOLD_M = 0.3  # [m] nuPlan drivable_area_compliance max_violation_threshold
+TTC_BOUND_S = 0.95  # [s] min TTC must stay strictly above this
+TTC_HORIZON_S = 3.0  # [s]
+TTC_STEP_S = 0.1  # [s]
+TTC_MOVING_SPEED_MPS = 0.1  # [m/s] TTC only while the ego moves faster than this
+TAILGATE_GAP_M = 1.5  # [m] tailgating when the lead gap drops below this
+MIN_ROUTE_PROGRESS_M = 1.0  # [m] Progress: must make more than this along the route
+MAX_ROUTE_DEVIATION_M = 4.0  # [m] Progress: max distance to the route must not exceed this
+
+COMFORT_BOUNDS = {  # name: (lower, upper) on the signal, strict inequalities
+    "lon_accel": (-4.05, 2.40),  # [m/s^2]
+    "lat_accel": (-4.89, 4.89),  # [m/s^2]
+    "yaw_rate": (-0.95, 0.95),  # [rad/s]
+    "yaw_accel": (-1.93, 1.93),  # [rad/s^2]
+    "jerk_lon": (-4.13, 4.13),  # [m/s^3]
+    "jerk": (-8.37, 8.37),  # [m/s^3] (magnitude, >= 0)
+}
+SAVGOL_WINDOW_S = 1.5  # [s] ~15 samples at 0.1 s
+SAVGOL_POLYORDER = 2
+
+L2_YAW_WEIGHT = 2.5  # [m/rad]
+
+# nuPlan closed-loop score
+NUPLAN_WEIGHTS = {"progress": 5.0, "ttc": 5.0, "speed_limit": 4.0, "comfort": 2.0}
+MAX_OVERSPEED_MPS = 2.23  # [m/s] speed_limit_compliance max_overspeed_value_threshold
+PROGRESS_DISTANCE_THRESHOLD_M = 2.0  # [m] ego_progress_along_expert_route score_progress_threshold
+MIN_PROGRESS_RATIO = 0.2  # ego_is_making_progress min_progress_threshold
+DIRECTION_WINDOW_S = 1.0  # [s] driving_direction_compliance time_horizon
+DIRECTION_COMPLIANCE_M = 2.0  # [m] backwards progress below this in a window is fine
+DIRECTION_VIOLATION_M = 6.0  # [m] backwards progress at or above this scores 0
+
+_TTC_CHUNK_BOXES = 200_000  # projected box pairs per vectorised TTC chunk (bounds memory)
+
+
+# ---- frames and boxes ---------------------------------------------------------------------
+def _to_ego_frame(log: RunLog, points: np.ndarray) -> np.ndarray:
+    """Points (T, ..., 2) [m] in the map frame -> ego frame of the same step (T, ..., 2)."""
+    rel = points - log.ego_xy.reshape((log.n_steps,) + (1,) * (points.ndim - 2) + (2,))
+    c = np.cos(log.ego_yaw).reshape((log.n_steps,) + (1,) * (points.ndim - 2))
+    s = np.sin(log.ego_yaw).reshape(c.shape)
+    return np.stack([c * rel[..., 0] + s * rel[..., 1], -s * rel[..., 0] + c * rel[..., 1]], axis=-1)
+
+
+def _overlap(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """boxes_overlap with broadcasting of the leading dimensions of corners a and b (..., 4, 2)."""
+    shape = np.broadcast_shapes(a.shape, b.shape)
+    return boxes_overlap(np.broadcast_to(a, shape), np.broadcast_to(b, shape))
+
+
+def _ego_corners(log: RunLog) -> np.ndarray:
+    """Ego box corners (T, 4, 2) [m]."""
+    return box_corners(log.ego_xy, log.ego_yaw, log.ego_length, log.ego_width)
+
+
+def _agent_corners(log: RunLog) -> np.ndarray:
+    """Agent box corners (T, N, 4, 2) [m] (garbage where invalid: always mask with agents_valid)."""
+    return box_corners(log.agents_xy, log.agents_yaw, log.agents_length, log.agents_width)
+
+
+def agents_ahead(log: RunLog) -> np.ndarray:
+    """(T, N) bool: valid agents whose centre lies ahead of the ego centre (ego-frame x > 0)."""
+    local = _to_ego_frame(log, log.agents_xy)
+    return log.agents_valid & (local[..., 0] > 0.0)
+
+
+# ---- safety -------------------------------------------------------------------------------
+def collision_matrix(log: RunLog) -> tuple[np.ndarray, np.ndarray]:
+    """Per step and agent: (overlap (T, N) bool, front (T, N) bool).
+
+    overlap: the ego's oriented box and the valid agent's oriented box overlap or touch
+    (separating-axis test, driveirl.geometry.boxes_overlap). front: overlap and the agent's
+    centre lies ahead of the ego's centre (ego-frame longitudinal coordinate > 0).
+    """
+    if log.agents_valid.size == 0:
+        z = np.zeros(log.agents_valid.shape, bool)
+        return z, z
+    overlap = _overlap(_ego_corners(log)[:, None], _agent_corners(log)) & log.agents_valid
+    return overlap, overlap & agents_ahead(log)
+
+
+class Collisions(NamedTuple):
+    any_collision: bool  # any ego-agent box overlap at any step
+    front_collision: bool  # any overlap with an agent whose centre is ahead of the ego
+    first_step: int | None  # first step index with any overlap, None when none
+
+
+def collisions(log: RunLog) -> Collisions:
+    """(any_collision, front_collision, first_step) of a run; see :func:`collision_matrix`.
+
+    first_step is the index of the first step with any overlap (None when there is none); the
+    first *front* collision step is ``np.flatnonzero(collision_matrix(log)[1].any(1))[0]``.
+    """
+    overlap, front = collision_matrix(log)
+    steps = np.flatnonzero(overlap.any(axis=1))
+    return Collisions(bool(steps.size), bool(front.any()), int(steps[0]) if steps.size else None)
+
+
+def min_ttc(
+    log: RunLog,
+    horizon_s: float = TTC_HORIZON_S,
+    step_s: float = TTC_STEP_S,
+    moving_speed_mps: float = TTC_MOVING_SPEED_MPS,
+) -> tuple[np.ndarray, float]:
+    """Time to collision per step (T,) [s] and its minimum [s] (inf when there is no event).
+
+    At each step where the ego moves (v > ``moving_speed_mps``), the ego and every valid agent
+    whose centre lies ahead of the ego (ego-frame x > 0) are projected at constant speed along
+    their current headings (yaw and size frozen) at t_k = k * step_s, k = 0 .. floor(horizon_s
+    / step_s) (the horizon included). TTC = min over those agents of the first t_k at which the
+    projected boxes overlap or touch: 0 when they overlap now, inf when never within the horizon.
+    Steps where the ego does not move, or where no agent is ahead, are inf.
+    """
+    T, N = log.agents_valid.shape
+    ttc = np.full(T, np.inf)
+    if T == 0 or N == 0:
+        return ttc, math.inf
+    n_k = int(math.floor(horizon_s / step_s + 1e-9)) + 1
+    tk = np.arange(n_k) * step_s  # (K,)
+    cand = agents_ahead(log) & (log.ego_v > moving_speed_mps)[:, None]  # (T, N)
+    # exact pre-filter (a necessary condition for any overlap within the horizon): the centres
+    # are at most (v_ego + |v_agent|) * horizon + both half-diagonals apart
+    reach = (
+        (log.ego_v[:, None] + np.abs(log.agents_v)) * tk[-1]
+        + 0.5 * math.hypot(log.ego_length, log.ego_width)
+        + 0.5 * np.hypot(log.agents_length, log.agents_width)
+    )
+    dist = np.linalg.norm(log.agents_xy - log.ego_xy[:, None, :], axis=-1)
+    cand &= np.where(cand, dist, np.inf) <= reach
+    ti, ni = np.nonzero(cand)  # candidate (step, agent) pairs, P of them
+    if ti.size == 0:
+        return ttc, math.inf
+
+    def rep(x):  # (P,) -> (P, K)
+        return np.repeat(np.asarray(x)[:, None], n_k, 1)
+
+    first = np.full(ti.size, np.inf)
+    chunk = max(1, _TTC_CHUNK_BOXES // n_k)
+    for p0 in range(0, ti.size, chunk):
+        t_, n_ = ti[p0 : p0 + chunk], ni[p0 : p0 + chunk]
+        eyaw, ayaw = log.ego_yaw[t_], log.agents_yaw[t_, n_]  # (P,)
+        ed = (log.ego_v[t_, None] * tk)[..., None] * np.stack([np.cos(eyaw), np.sin(eyaw)], -1)[:, None, :]
+        ad = (log.agents_v[t_, n_, None] * tk)[..., None] * np.stack([np.cos(ayaw), np.sin(ayaw)], -1)[:, None, :]
+        ec = box_corners(log.ego_xy[t_, None, :] + ed, rep(eyaw), log.ego_length, log.ego_width)
+        ac = box_corners(log.agents_xy[t_, n_, None, :] + ad, rep(ayaw),
+                         rep(log.agents_length[t_, n_]), rep(log.agents_width[t_, n_]))
+        hit = boxes_overlap(ec, ac)  # (P, K)
+        first[p0 : p0 + chunk] = np.where(hit.any(-1), tk[np.argmax(hit, axis=-1)], np.inf)
+    np.minimum.at(ttc, ti, first)
+    return ttc, float(ttc.min())
+
+
+def lead_gap(log: RunLog, kinds: tuple[int, ...] | None = None) -> np.ndarray:
+    """Per-step bumper-to-bumper gap (T,) [m] to the nearest agent ahead in the ego's corridor.
+
+    Candidates: valid agents (of ``kinds``; all kinds when None) whose centre lies ahead of the
+    ego centre (ego-frame x > 0) and whose box overlaps the ego's lateral corridor, i.e. the
+    ego-frame lateral extent of the agent's corners [min y, max y] intersects
+    (-w_ego/2, w_ego/2); for an agent aligned with the ego this is |y| < (w_ego + w_agent)/2.
+    Gap = (smallest ego-frame x of the agent's corners) - l_ego/2 (the distance from the ego's
+    front bumper to the agent's nearest point along the ego axis), floored at 0 (overlap).
+    inf when no candidate.
+    """
+    T, N = log.agents_valid.shape
+    if N == 0:
+        return np.full(T, np.inf)
+    local = _to_ego_frame(log, _agent_corners(log))  # (T, N, 4, 2)
+    hw = log.ego_width / 2.0
+    in_corridor = (local[..., 1].min(-1) < hw) & (local[..., 1].max(-1) > -hw)
+    cand = agents_ahead(log) & in_corridor
+    if kinds is not None:
+        cand &= np.isin(log.agents_kind, np.asarray(kinds))
+    gap = np.maximum(local[..., 0].min(-1) - log.ego_length / 2.0, 0.0)
+    return np.where(cand, gap, np.inf).min(axis=1)
+
+
+# ---- comfort ------------------------------------------------------------------------------
+def savgol_window(n: int, dt: float, window_s: float = SAVGOL_WINDOW_S) -> int:
+    """Odd Savitzky-Golay window [samples]: round(window_s / dt) made odd, at most n (odd)."""
+    w = max(int(round(window_s / dt)), 3)
+    if w % 2 == 0:
+        w += 1
+    w = min(w, n if n % 2 == 1 else n - 1)
+    return w
+
+
+def _savgol(y: np.ndarray, window: int, polyorder: int, deriv: int, dt: float) -> np.ndarray:
+    if window <= deriv or window < 3:  # too short to estimate a derivative
+        return np.zeros_like(y) if deriv > 0 else y.copy()
+    return savgol_filter(y, window, min(polyorder, window - 1), deriv=deriv, delta=dt, mode="interp")
+
+
+def comfort_signals(log: RunLog, window_s: float = SAVGOL_WINDOW_S, polyorder: int = SAVGOL_POLYORDER) -> dict[str, np.ndarray]:
+    """Smoothed ego dynamics per step, each (T,):
+
+    - lon_accel [m/s^2] = S'(v)          - jerk_lon [m/s^3] = S''(v)
+    - yaw_rate [rad/s] = S'(unwrap(yaw))  - yaw_accel [rad/s^2] = S''(unwrap(yaw))
+    - lat_accel [m/s^2] = S(v) * yaw_rate (centripetal, no side slip)
+    - jerk_lat [m/s^3] = lon_accel * yaw_rate + S(v) * yaw_accel (= d lat_accel / dt)
+    - jerk [m/s^3] = hypot(jerk_lon, jerk_lat) (norm of d/dt of (lon_accel, lat_accel))
+
+    S^(k) is scipy.signal.savgol_filter with polyorder ``polyorder`` (2), deriv=k, delta=dt,
+    mode="interp", window :func:`savgol_window` (15 samples at dt = 0.1 s; shrunk to the
+    largest odd length <= T for short logs; all-zero derivatives for T < 3). Every signal is a
+    single-stage derivative of a logged quantity, and the ends use the polynomial fitted to
+    the last full window rather than padding, so the ends do not blow up. The logged ``ego_a``
+    is not used (it may be a command); a_lon is derived from the logged speed.
+    """
+    dt = float(log.dt)
+    n = log.n_steps
+    w = savgol_window(n, dt, window_s)
+    v = np.asarray(log.ego_v, float)
+    yaw = np.unwrap(np.asarray(log.ego_yaw, float))
+    v_s = _savgol(v, w, polyorder, 0, dt)
+    a_lon = _savgol(v, w, polyorder, 1, dt)
+    j_lon = _savgol(v, w, polyorder, 2, dt)
+    yr = _savgol(yaw, w, polyorder, 1, dt)
+    ya = _savgol(yaw, w, polyorder, 2, dt)
+    a_lat = v_s * yr
+    j_lat = a_lon * yr + v_s * ya
+    return {
+        "lon_accel": a_lon,
+        "lat_accel": a_lat,
+        "yaw_rate": yr,
+        "yaw_accel": ya,
+        "jerk_lon": j_lon,
+        "jerk_lat": j_lat,
+        "jerk": np.hypot(j_lon, j_lat),
+    }
+
+
+def comfort_checks(signals: dict[str, np.ndarray]) -> dict[str, bool]:
+    """Each of the six comfort bounds (COMFORT_BOUNDS, strict) holds at every step."""
+    out = {}
+    for name, (lo, hi) in COMFORT_BOUNDS.items():
+        x = signals[name]
+        out[name] = bool(x.size == 0 or (x.min() > lo and x.max() < hi))
+    return out
+
+
+# ---- progress and route -------------------------------------------------------------------
+def route_arc_length(log: RunLog, xy: np.ndarray | None = None) -> np.ndarray:
+    """Arc length s (T,) [m] along log.route_xy of the projection of xy (default: the ego centre)."""
+    xy = log.ego_xy if xy is None else xy
+    s, _, _ = project_to_polyline(xy, np.asarray(log.route_xy, float), np.asarray(log.route_s, float))
+    return s
+
+
+def route_distance(log: RunLog, xy: np.ndarray | None = None) -> np.ndarray:
+    """Euclidean distance (T,) [m] from xy (default: the ego centre) to the route polyline."""
+    xy = log.ego_xy if xy is None else xy
+    route = np.asarray(log.route_xy, float)
+    rs = np.asarray(log.route_s, float)
+    s, _, _ = project_to_polyline(xy, route, rs)
+    foot, _ = interpolate_polyline(route, rs, s)
+    return np.linalg.norm(xy - foot, axis=-1)
+
+
+def progress(log: RunLog) -> tuple[float, float]:
+    """(route_progress [m], max_route_deviation [m]).
+
+    route_progress = s(last) - s(first), s the arc length of the ego centre's projection onto
+    the route centerline (negative when the ego went backwards). max_route_deviation = max over
+    steps of the Euclidean distance from the ego centre to the route polyline.
+    """
+    if log.n_steps == 0:
+        return 0.0, 0.0
+    s = route_arc_length(log)
+    return float(s[-1] - s[0]), float(route_distance(log).max())
+
+
+def distance_driven(log: RunLog) -> float:
+    """Path length [m]: sum of the ego centre's step displacements."""
+    if log.n_steps < 2:
+        return 0.0
+    return float(np.linalg.norm(np.diff(log.ego_xy, axis=0), axis=1).sum())
+
+
+# ---- expert comparison --------------------------------------------------------------------
+def _shared_steps(log: RunLog, expert: RunLog) -> tuple[np.ndarray, np.ndarray]:
+    if not math.isclose(float(log.dt), float(expert.dt), rel_tol=1e-6):
+        raise ValueError(f"logs have different dt: {log.dt} vs {expert.dt}")
+    ka = np.round(np.asarray(log.t, float) / log.dt).astype(np.int64)
+    kb = np.round(np.asarray(expert.t, float) / expert.dt).astype(np.int64)
+    _, ia, ib = np.intersect1d(ka, kb, assume_unique=True, return_indices=True)
+    return ia, ib
+
+
+def l2_with_yaw(log: RunLog, expert: RunLog, yaw_weight: float = L2_YAW_WEIGHT) -> float | None:
+    """Mean over shared steps of ||xy - xy_expert|| + yaw_weight * |wrap(yaw - yaw_expert)|.
+
+    Steps are matched by time (round(t / dt), dt must be equal); [m] (yaw term 2.5 m per rad).
+    None when the logs share no step.
+    """
+    ia, ib = _shared_steps(log, expert)
+    if ia.size == 0:
+        return None
+    d = np.linalg.norm(log.ego_xy[ia] - expert.ego_xy[ib], axis=1)
+    dyaw = np.abs(wrap_angle(log.ego_yaw[ia] - expert.ego_yaw[ib]))
+    return float(np.mean(d + yaw_weight * dyaw))
+
+
+def l2(log: RunLog, expert: RunLog) -> float | None:
+    """Mean over shared steps of ||xy - xy_expert|| [m]; None when no step is shared."""
+    ia, ib = _shared_steps(log, expert)
+    if ia.size == 0:
+        return None
+    return float(np.mean(np.linalg.norm(log.ego_xy[ia] - expert.ego_xy[ib], axis=1)))
+
+
+# ---- nuPlan sub-scores --------------------------------------------------------------------
+def speed_limit_compliance(log: RunLog, max_overspeed_mps: float = MAX_OVERSPEED_MPS) -> float:
+    """nuPlan speed_limit_compliance in [0, 1].
+
+    1 - sum_i max(0, v_i - limit_i) * dt / (max_overspeed_mps * (t[-1] - t[0])), clipped to
+    [0, 1]; 1 when the log spans no time. Steps with an unknown limit (nan or <= 0) count 0.
+    """
+    if log.n_steps < 2:
+        return 1.0
+    duration = float(log.t[-1] - log.t[0])
+    if duration <= 0:
+        return 1.0
+    lim = np.asarray(log.speed_limit, float)
+    known = np.isfinite(lim) & (lim > 0)
+    over = np.where(known, np.maximum(np.asarray(log.ego_v, float) - np.where(known, lim, 0.0), 0.0), 0.0)
+    loss = over.sum() * float(log.dt) / (max(max_overspeed_mps, 1e-3) * duration)
+    return float(np.clip(1.0 - loss, 0.0, 1.0))
+
+
+def max_overspeed(log: RunLog) -> float:
+    """max over steps of max(0, v - speed_limit) [m/s] (steps with unknown limit ignored)."""
+    lim = np.asarray(log.speed_limit, float)
+    known = np.isfinite(lim) & (lim > 0)
+    if not known.any():
+        return 0.0
+    return float(max(0.0, (np.asarray(log.ego_v, float)[known] - lim[known]).max()))
+
+
+def backward_progress(log: RunLog, window_s: float = DIRECTION_WINDOW_S) -> float:
+    """Worst progress against the route direction over any window of window_s [m] (>= 0).
+
+    = max(0, -min_i (s[i] - s[max(0, i - n)])), n = round(window_s / dt), s as in
+    :func:`route_arc_length`.
+    """
+    if log.n_steps < 2:
+        return 0.0
+    s = route_arc_length(log)
+    n = max(int(round(window_s / float(log.dt))), 1)
+    idx = np.arange(s.size)
+    d = s - s[np.maximum(idx - n, 0)]
+    return float(max(0.0, -d.min()))
+
+
+def driving_direction_compliance(log: RunLog, window_s: float = DIRECTION_WINDOW_S) -> float:
+    """nuPlan driving_direction_compliance: 1 / 0.5 / 0 for backward progress (see
+    :func:`backward_progress`) < 2 m / < 6 m / >= 6 m."""
+    m = backward_progress(log, window_s)
+    if m < DIRECTION_COMPLIANCE_M:
+        return 1.0
+    if m < DIRECTION_VIOLATION_M:
+        return 0.5
+    return 0.0
+
+
+def progress_ratio(ego_progress_m: float, expert_progress_m: float | None,
+                   threshold_m: float = PROGRESS_DISTANCE_THRESHOLD_M) -> float:
+    """nuPlan ego_progress_along_expert_route ratio in [0, 1].
+
+    0 if the ego went backwards by more than thr (p < -thr), with or without an expert; else
+    min(1, max(p, thr) / max(q, thr)) with p, q the ego and expert progress along the route [m]
+    and thr = 2 m (so 1 when the expert made no progress); else 1 when there is no expert.
+    """
+    if ego_progress_m < -threshold_m:
+        return 0.0
+    if expert_progress_m is None:
+        return 1.0
+    return float(min(1.0, max(ego_progress_m, threshold_m) / max(expert_progress_m, threshold_m)))
+
+
+# ---- everything ---------------------------------------------------------------------------
+def _f(x) -> float | None:
+    """Plain float, None for inf/nan (JSON has neither)."""
+    x = float(x)
+    return x if math.isfinite(x) else None
+
+
+def compute_metrics(log: RunLog, expert: RunLog | None = None) -> dict:
+    """All per-run metrics as a flat JSON-serialisable dict of float / bool / None.
+
+    See the module docstring and docs/metrics.md for every definition. ``expert`` is the same
+    scenario and seed driven by SUMO's expert; without it the L2 metrics and expert progress
+    are None and nuPlan's progress ratio is 1.
+    """
+    if log.n_steps == 0:
+        raise ValueError("empty run log")
+    col = collisions(log)
+    overlap, front = collision_matrix(log)
+    front_steps = np.flatnonzero(front.any(axis=1))
+    ttc, ttc_min = min_ttc(log)
+    gap = lead_gap(log)
+    gap_min = float(gap.min())
+    tailgate = bool(gap_min < TAILGATE_GAP_M)
+    offroad_max = float(np.max(log.offroad_m)) if np.size(log.offroad_m) else 0.0
+    not_offroad = bool(offroad_max <= OFFROAD_THRESHOLD_M)
+    ttc_ok = bool(ttc_min > TTC_BOUND_S)
+
+    sig = comfort_signals(log)
+    checks = comfort_checks(sig)
+    comfortable = all(checks.values())
+
+    route_prog, route_dev = progress(log)
+    prog_ok = route_prog > MIN_ROUTE_PROGRESS_M
+    dev_ok = route_dev <= MAX_ROUTE_DEVIATION_M
+
+    safety = float(np.mean([not col.front_collision, not_offroad, ttc_ok, not tailgate]))
+    comfort = float(np.mean(list(checks.values())))
+    progress_score = float(np.mean([prog_ok, dev_ok]))
+
+    expert_prog = None
+    l2y = l2m = None
+    if expert is not None:
+        s_exp = route_arc_length(log, np.asarray(expert.ego_xy, float))  # on this log's route
+        expert_prog = float(s_exp[-1] - s_exp[0]) if s_exp.size else 0.0
+        l2y = l2_with_yaw(log, expert)
+        l2m = l2(log, expert)
+
+    ratio = progress_ratio(route_prog, expert_prog)
+    m_coll = 0.0 if col.front_collision else 1.0
+    m_area = 1.0 if not_offroad else 0.0
+    m_dir = driving_direction_compliance(log)
+    m_prog = 1.0 if ratio >= MIN_PROGRESS_RATIO else 0.0
+    speed = speed_limit_compliance(log)
+    w = NUPLAN_WEIGHTS
+    weighted = (w["progress"] * ratio + w["ttc"] * float(ttc_ok) + w["speed_limit"] * speed
+                + w["comfort"] * float(comfortable)) / sum(w.values())
+    nuplan = m_coll * m_area * m_dir * m_prog * weighted
+
+    t0 = float(log.t[0])
+    out = {
+        # paper categories
+        "safety": safety,
+        "comfort": comfort,
+        "progress": progress_score,
+        "l2_yaw_m": l2y,
+        "l2_m": l2m,
+        # safety details
+        "collision": bool(col.front_collision),
+        "any_collision": bool(col.any_collision),
+        "first_collision_t_s": None if col.first_step is None else float(log.t[col.first_step]) - t0,
+        "first_front_collision_t_s": float(log.t[front_steps[0]]) - t0 if front_steps.size else None,
+        "offroad": not not_offroad,
+        "offroad_max_m": offroad_max,
+        "min_ttc_s": _f(ttc_min),
+        "ttc_within_bound": ttc_ok,
+        "tailgate": tailgate,
+        "min_gap_m": _f(gap_min),
+        # progress details
+        "distance_m": distance_driven(log),
+        "route_progress_m": route_prog,
+        "max_route_deviation_m": route_dev,
+        "progress_made": bool(prog_ok),
+        "on_route": bool(dev_ok),
+        "expert_route_progress_m": expert_prog,
+        # run facts
+        "duration_s": float(log.t[-1] - log.t[0]),
+        "mean_speed_mps": float(np.mean(log.ego_v)),
+        "max_overspeed_mps": max_overspeed(log),
+        "planner_mode_fraction": float(np.mean(np.asarray(log.ego_mode) == MODE_PLANNER)),
+        # comfort details
+        "comfortable": bool(comfortable),
+    }
+    for name in COMFORT_BOUNDS:
+        out[f"comfort_{name}_ok"] = checks[name]
+    out["comfort_min_lon_accel"] = float(sig["lon_accel"].min())
+    out["comfort_max_lon_accel"] = float(sig["lon_accel"].max())
+    out["comfort_max_abs_lat_accel"] = float(np.abs(sig["lat_accel"]).max())
+    out["comfort_max_abs_yaw_rate"] = float(np.abs(sig["yaw_rate"]).max())
+    out["comfort_max_abs_yaw_accel"] = float(np.abs(sig["yaw_accel"]).max())
+    out["comfort_max_abs_jerk_lon"] = float(np.abs(sig["jerk_lon"]).max())
+    out["comfort_max_abs_jerk"] = float(sig["jerk"].max())
+    # nuPlan closed-loop score and its parts
+    out.update({
+        "nuplan_score": float(nuplan),
+        "nuplan_no_at_fault_collision": m_coll,
+        "nuplan_drivable_area_compliance": m_area,
+        "nuplan_driving_direction_compliance": m_dir,
+        "nuplan_backward_progress_m": backward_progress(log),
+        "nuplan_making_progress": m_prog,
+        "nuplan_progress_ratio": float(ratio),
+        "nuplan_ttc_within_bound": float(ttc_ok),
+        "nuplan_speed_limit_compliance": float(speed),
+        "nuplan_comfortable": float(comfortable),
+    })
+    return out

@@ -1,0 +1,108 @@
+"""`cosim run`: one scenario, its expert reference, metrics, and the files a user reads.
+
+Writes into the run folder:
+  metrics.json   the paper's metrics and the resolved scenario and versions (deterministic)
+  timing.json    planner wall times and run wall time (not deterministic, kept apart)
+  log.npz        the per-step RunLog (ego, plan, nearby agents); expert_log.npz beside it
+  report.md      the summary table
+"""
+from __future__ import annotations
+
+import datetime as _dt
+import hashlib
+import json
+import platform
+from pathlib import Path
+
+import numpy as np
+
+from cosim.metrics import compute_metrics
+from cosim.runner import EXPERT, RunOutput, expert_reference, simulate
+from cosim.scenario import Scenario
+
+SUMMARY_KEYS = ("safety", "comfort", "progress", "l2_yaw_m", "collision", "tailgate", "min_ttc_s",
+                "distance_m", "nuplan_score")
+
+
+def versions() -> dict:
+    import importlib.metadata as md
+
+    out = {"python": platform.python_version()}
+    for pkg in ("driveirl-cosim", "eclipse-sumo", "libsumo", "numpy", "torch"):
+        try:
+            out[pkg] = md.version(pkg)
+        except md.PackageNotFoundError:
+            out[pkg] = None
+    return out
+
+
+def default_out_dir(sc: Scenario, planner: str) -> Path:
+    stamp = _dt.datetime.now().strftime("%Y%m%d-%H%M%S")
+    safe = planner.replace(":", "_").replace("/", "_")
+    return Path("results/runs") / sc.name / f"{stamp}_{safe}_seed{sc.seed}"
+
+
+def _checkpoint_info(info: dict) -> dict:
+    path = info.get("checkpoint")
+    if isinstance(path, str) and Path(path).exists():
+        return {"checkpoint": path, "checkpoint_sha256": hashlib.sha256(Path(path).read_bytes()).hexdigest()}
+    return {}
+
+
+def run_scenario(sc: Scenario, planner: str, options: dict, out_dir: Path, gui: bool = False,
+                 expert_cache: Path | None = Path("results/cache/expert")) -> dict:
+    """Run, score against the expert, write the run folder; returns the metrics dict."""
+    out_dir.mkdir(parents=True, exist_ok=True)
+    expert_log = None
+    if planner != EXPERT and sc.outputs.expert_reference:
+        expert_log = expert_reference(sc, expert_cache)
+        if sc.outputs.log:
+            expert_log.save(out_dir / "expert_log.npz")
+    out: RunOutput = simulate(sc, planner, options, run_dir=out_dir, gui=gui)
+    metrics = compute_metrics(out.log, expert_log)
+    record = {
+        "scenario": sc.name, "planner": planner, "planner_options": options, "seed": sc.seed,
+        **metrics,
+        "end_reason": out.end_reason, "steps": out.log.n_steps, "events": out.events,
+        "planner_info": out.planner_info, **_checkpoint_info(out.planner_info),
+        "resolved_scenario": sc.model_dump(mode="json"), "versions": versions(),
+    }
+    (out_dir / "metrics.json").write_text(json.dumps(record, indent=2, sort_keys=False) + "\n")
+    ms = np.asarray(out.plan_ms) if out.plan_ms else np.array([np.nan])
+    (out_dir / "timing.json").write_text(json.dumps({
+        "wall_s": round(out.wall_s, 3), "plan_calls": len(out.plan_ms),
+        "plan_p50_ms": float(np.nanpercentile(ms, 50)), "plan_p99_ms": float(np.nanpercentile(ms, 99)),
+        "plan_max_ms": float(np.nanmax(ms)), "sim_s": round(out.log.n_steps * sc.step_s, 3),
+    }, indent=2) + "\n")
+    if sc.outputs.log:
+        out.log.save(out_dir / "log.npz")
+    if sc.outputs.report:
+        (out_dir / "report.md").write_text(summary_markdown(record))
+    return record
+
+
+def _fmt(v) -> str:
+    if v is None:
+        return "-"
+    if isinstance(v, bool):
+        return "yes" if v else "no"
+    if isinstance(v, float):
+        return f"{v:.3f}"
+    return str(v)
+
+
+def summary_table(record: dict) -> str:
+    rows = [("scenario", record["scenario"]), ("planner", record["planner"]), ("seed", record["seed"])]
+    rows += [(k, record.get(k)) for k in SUMMARY_KEYS]
+    rows += [("end", record.get("end_reason"))]
+    w = max(len(k) for k, _ in rows)
+    return "\n".join(f"{k:<{w}}  {_fmt(v)}" for k, v in rows)
+
+
+def summary_markdown(record: dict) -> str:
+    lines = [f"# {record['scenario']} - {record['planner']} - seed {record['seed']}", "",
+             "| metric | value |", "|---|---|"]
+    lines += [f"| {k} | {_fmt(record.get(k))} |" for k in SUMMARY_KEYS]
+    lines += ["", "## Events", ""]
+    lines += [f"- {e.get('type')} ({e.get('actor')}): {e.get('phase')}" for e in record.get("events", [])] or ["- none"]
+    return "\n".join(lines) + "\n"

@@ -1,0 +1,210 @@
+"""One closed-loop run (DESIGN.md, "One closed-loop step"):
+
+1. read the SUMO state around the ego and convert it to a PlannerInput;
+2. fire the scripted events whose triggers hold;
+3. on a planning step, call the planner and time it;
+4. track the plan with the bicycle model under actuator limits and place the ego in SUMO
+   (moveToXY + speed, so traffic behind and beside reacts);
+5. step SUMO and append the step to the run log.
+
+With ``planner == "expert"`` SUMO itself drives the ego as the human-like expert type; that
+run is also the reference for the L2 metric of every other planner on the same scenario/seed.
+"""
+from __future__ import annotations
+
+import collections
+import dataclasses
+import hashlib
+import json
+import math
+import time
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+
+from cosim.drivable import outside_distance
+from cosim.events import make_events
+from cosim.networks import network_files
+from cosim.runlog import MODE_EXPERT, MODE_PLANNER, RunLog
+from cosim.scenario import Scenario
+from cosim.sumo.backend import EGO_ID, SumoSim, write_demand
+from cosim.sumo.convert import front_to_centre
+from cosim.sumo.mapping import build_route, load_net_map, route_edges
+from driveirl.api import EgoState, PlannerInput, PlanResult, Signal
+from driveirl.geometry import box_corners, interpolate_polyline
+from driveirl.registry import make_planner
+from driveirl.routing import RouteProjector
+from cosim.ego import step as vehicle_step
+from cosim.ego import track
+
+EXPERT = "expert"
+PLAN_LOG_H = 81  # plan samples kept per planning step (8 s at 0.1 s)
+HISTORY_S = 1.0  # [s] of past ego states and agents given to the planner
+
+
+@dataclass
+class RunOutput:
+    log: RunLog
+    end_reason: str  # 'duration' | 'route_end' | 'ego_left'
+    events: list[dict]
+    plan_ms: list[float] = field(default_factory=list)
+    planner_info: dict = field(default_factory=dict)
+    wall_s: float = 0.0
+
+
+def _signal_state(c: str) -> str:
+    if c in "Gg" or c in "oO":
+        return "g"
+    if c in "yY":
+        return "y"
+    return "r"  # r, R, u (red-yellow), s (stop then go)
+
+
+def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = None,
+             run_dir: Path | None = None, gui: bool = False) -> RunOutput:
+    """Run ``sc`` once in closed loop and return its log. No files besides SUMO's own."""
+    wall0 = time.perf_counter()
+    files = network_files(sc.network)
+    net_map = load_net_map(str(files.net))
+    edges = route_edges(sc.ego.route, files.meta, f"scenario {sc.name}: ego.route")
+    route = build_route(net_map, edges, sc.ego.start_lane)
+    run_dir = Path(run_dir) if run_dir else Path("results/cache/tmp")
+    run_dir.mkdir(parents=True, exist_ok=True)
+    demand = write_demand(sc, files.meta, run_dir / "demand.rou.xml", sc.ego.length_m, sc.ego.width_m)
+    external = planner_name != EXPERT
+    planner = make_planner(planner_name, planner_options if planner_options is not None else sc.planner.options) if external else None
+
+    dt = sc.step_s
+    n_steps = int(round(sc.duration_s / dt))
+    replan_every = int(round(sc.planner.replan_s / dt))
+    ctx = net_map.context
+    with SumoSim(sc, files.net, [files.additional] if files.additional else [], demand, run_dir, gui=gui,
+                 lane_index=ctx.lane_index) as sim:
+        while sim.time < sc.warmup_s - 1e-9:
+            sim.step()
+        sim.add_ego(edges, sc.ego.start_lane, sc.ego.start_pos_m, sc.ego.speed_mps, external)
+        t0 = sim.time
+        sur = sim.read()
+        c = front_to_centre(sur.ego_front_xy, sur.ego_yaw, sc.ego.length_m)
+        ego = EgoState(t=0.0, x=float(c[0]), y=float(c[1]), yaw=sur.ego_yaw, v=sur.ego_speed, a=0.0,
+                       steering=0.0, length=sc.ego.length_m, width=sc.ego.width_m)
+        if planner is not None:
+            planner.reset(ctx, route)
+        events = make_events(sc.events, sim)
+        projector = RouteProjector(route)
+        hist = collections.deque(maxlen=int(round(HISTORY_S / sc.planner.replan_s)))
+        rows = collections.defaultdict(list)
+        plan: PlanResult | None = None
+        plan_ms: list[float] = []
+        end_reason = "duration"
+        info: dict = {}
+        for k in range(n_steps):
+            t = k * dt
+            if k > 0:
+                if EGO_ID not in sim.tc.vehicle.getIDList():
+                    end_reason = "ego_left"
+                    break
+                sur = sim.read()
+                if not external:
+                    c = front_to_centre(sur.ego_front_xy, sur.ego_yaw, ego.length)
+                    ego = dataclasses.replace(ego, t=t, x=float(c[0]), y=float(c[1]), yaw=sur.ego_yaw,
+                                              v=sur.ego_speed, a=sur.ego_accel)
+            s_ego, _ = projector.update(np.array([ego.x, ego.y]))
+            if s_ego > route.s[-1] - 8.0:
+                end_reason = "route_end"
+                break
+            for ev in events:
+                ev.update(t, ego)
+            status = ""
+            if external and k % replan_every == 0:
+                signals = []
+                for tls, dist, state in sim.next_signals():
+                    rs = s_ego + ego.length / 2.0 + dist
+                    xy, _ = interpolate_polyline(route.centerline, route.s, np.array(rs))
+                    signals.append(Signal(tls_id=tls, stop_xy=xy, state=_signal_state(state), route_s=float(rs)))
+                inp = PlannerInput(step=k, t=t, ego=ego, agents=sur.agents,
+                                   map=dataclasses.replace(ctx, signals=tuple(signals)), route=route,
+                                   ego_history=tuple(h[0] for h in hist), agents_history=tuple(h[1] for h in hist))
+                tp = time.perf_counter()
+                plan = planner.plan(inp)
+                plan_ms.append((time.perf_counter() - tp) * 1e3)
+                status = plan.status.value if hasattr(plan.status, "value") else str(plan.status)
+                hist.append((ego, sur.agents))
+                if plan.info:
+                    info = {key: v for key, v in plan.info.items()
+                            if isinstance(v, (bool, str, int)) or (isinstance(v, float) and math.isfinite(v))}
+            _append(rows, sim, ego, sur.agents, net_map, route, s_ego, plan if status else None,
+                    plan_ms[-1] if status else math.nan, status, external)
+            if external:
+                a_cmd, steer = track(ego, plan.trajectory)
+                ego = vehicle_step(ego, a_cmd, steer, dt)
+                sim.move_ego(ego)
+            sim.step()
+        log = _to_log(rows, dt, ego, route, sim.names)
+    return RunOutput(log=log, end_reason=end_reason, events=[dict(e.record) for e in events],
+                     plan_ms=plan_ms, planner_info=info, wall_s=time.perf_counter() - wall0)
+
+
+def _append(rows, sim: SumoSim, ego: EgoState, agents, net_map, route, s_ego, plan, ms, status, external):
+    corners = box_corners(np.array([ego.x, ego.y]), np.array(ego.yaw), ego.length, ego.width)
+    rows["t"].append(ego.t)
+    rows["ego"].append((ego.x, ego.y, ego.yaw, ego.v, ego.a, ego.steering))
+    rows["mode"].append(MODE_PLANNER if external else MODE_EXPERT)
+    rows["offroad"].append(outside_distance(corners, net_map.seg_a, net_map.seg_b, net_map.seg_half_width))
+    rows["limit"].append(float(np.interp(s_ego, route.s, route.speed_limit)))
+    rows["uid"].append([sim.uid(i) if v else -1 for i, v in zip(agents.ids, agents.valid)])
+    for key in ("kind", "xy", "yaw", "v", "length", "width", "valid"):
+        rows["a_" + key].append(getattr(agents, key))
+    if plan is not None:
+        tr = plan.trajectory
+        tq = tr.t[0] + 0.1 * np.arange(PLAN_LOG_H)
+        pxy = np.stack([np.interp(tq, tr.t, tr.x), np.interp(tq, tr.t, tr.y)], axis=1)
+    else:
+        pxy = np.full((PLAN_LOG_H, 2), np.nan)
+    rows["plan_xy"].append(pxy)
+    rows["plan_ms"].append(ms)
+    rows["plan_status"].append(status)
+
+
+def _to_log(rows, dt, ego: EgoState, route, names) -> RunLog:
+    e = np.asarray(rows["ego"], float).reshape(-1, 6)
+    return RunLog(
+        dt=dt, t=np.asarray(rows["t"], float), ego_xy=e[:, :2], ego_yaw=e[:, 2], ego_v=e[:, 3],
+        ego_a=e[:, 4], ego_steer=e[:, 5], ego_mode=np.asarray(rows["mode"], np.int8),
+        ego_length=ego.length, ego_width=ego.width, offroad_m=np.asarray(rows["offroad"], float),
+        speed_limit=np.asarray(rows["limit"], float), agents_uid=np.asarray(rows["uid"], np.int32),
+        agents_kind=np.asarray(rows["a_kind"], np.int8), agents_xy=np.asarray(rows["a_xy"], float),
+        agents_yaw=np.asarray(rows["a_yaw"], float), agents_v=np.asarray(rows["a_v"], float),
+        agents_length=np.asarray(rows["a_length"], float), agents_width=np.asarray(rows["a_width"], float),
+        agents_valid=np.asarray(rows["a_valid"], bool), agent_names=np.asarray(names, dtype=str),
+        route_xy=route.centerline, route_s=route.s, plan_xy=np.asarray(rows["plan_xy"], float),
+        plan_ms=np.asarray(rows["plan_ms"], float), plan_status=np.asarray(rows["plan_status"], dtype=str),
+    )
+
+
+def expert_cache_key(sc: Scenario) -> str:
+    """Identifies the expert reference run: everything that shapes it, nothing that does not."""
+    from cosim.sumo.backend import EXPERT_VTYPE
+    import sumolib
+
+    d = sc.model_dump(mode="json", exclude={"planner", "outputs"})
+    d["_expert_vtype"] = EXPERT_VTYPE
+    d["_sumo"] = getattr(sumolib, "__version__", "")
+    d["_net"] = hashlib.sha256(network_files(sc.network).net.read_bytes()).hexdigest()
+    return hashlib.sha256(json.dumps(d, sort_keys=True).encode()).hexdigest()[:20]
+
+
+def expert_reference(sc: Scenario, cache_dir: Path | None = Path("results/cache/expert")) -> RunLog:
+    """The expert run of the same scenario and seed (cached: it is deterministic)."""
+    if cache_dir is not None:
+        path = Path(cache_dir) / f"{sc.name}_{expert_cache_key(sc)}.npz"
+        if path.exists():
+            return RunLog.load(path)
+    out = simulate(sc, EXPERT, run_dir=(Path(cache_dir) if cache_dir else Path("results/cache")) / "expert_run")
+    if cache_dir is not None:
+        path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = path.with_suffix(".tmp.npz")
+        out.log.save(tmp)
+        tmp.replace(path)
+    return out.log

@@ -1,0 +1,240 @@
+"""One SUMO simulation: start (embedded libsumo, or sumo-gui over socket TraCI), demand files,
+the ego vehicle, per-step reads of the surroundings, and moving the externally driven ego.
+
+SUMO positions are front bumpers with compass angles; everything leaving this module is in
+the planner frame (box centre, yaw CCW from +x), see ``convert``.
+"""
+from __future__ import annotations
+
+import math
+import os
+import shutil
+from dataclasses import dataclass
+from pathlib import Path
+from xml.sax.saxutils import quoteattr
+
+import numpy as np
+
+from cosim.scenario import Scenario
+from cosim.sumo.convert import angle_to_yaw, centre_to_front, front_to_centre, yaw_to_angle
+from driveirl.api import AgentKind, Agents, EgoState
+
+EGO_ID = "ego"
+SENSE_RADIUS_M = 100.0  # [m] vehicles read around the ego
+LANECHANGE_DURATION_S = 2.0  # [s] continuous lane changes (vehicles straddle lanes meanwhile)
+
+# The human-like expert driver type (EIDM). Sensible defaults for an urban boulevard; the
+# training issue fits its car-following parameters to the NGSIM pairs.
+EXPERT_VTYPE = dict(
+    carFollowModel="EIDM", accel="1.6", decel="2.5", emergencyDecel="8.0", tau="1.2",
+    minGap="2.4", sigma="0.0", speedFactor="1.0", speedDev="0.0", actionStepLength="0.1",
+    lcStrategic="1.0", lcSpeedGain="0.0", lcKeepRight="0.0", color="0,0,255",
+)
+
+
+def sumo_binary(gui: bool) -> str:
+    import sumo  # the eclipse-sumo wheel
+
+    name = "sumo-gui" if gui else "sumo"
+    path = Path(sumo.SUMO_HOME) / "bin" / name
+    if path.exists():
+        return str(path)
+    found = shutil.which(name)
+    if not found:
+        raise RuntimeError(f"{name} not found (install eclipse-sumo)")
+    return found
+
+
+def _attrs(d: dict) -> str:
+    return " ".join(f"{k}={quoteattr(str(v))}" for k, v in d.items() if v is not None)
+
+
+def write_demand(sc: Scenario, meta: dict, path: Path, ego_length: float, ego_width: float) -> Path:
+    """Route file with the vehicle types, background flows and pedestrian flows of ``sc``."""
+    from cosim.sumo.mapping import route_edges
+
+    end = sc.warmup_s + sc.duration_s + 1.0
+    lines = ["<routes>"]
+    types = sc.traffic.vehicle_types
+    for vt in types:
+        cf, lc = vt.car_following, vt.lane_change
+        lines.append(f"  <vType {_attrs(dict(id=vt.id, vClass=vt.vclass, length=vt.length_m, width=vt.width_m, carFollowModel=cf.model, accel=cf.accel, decel=cf.decel, emergencyDecel=cf.emergencyDecel, sigma=cf.sigma, tau=cf.tau, minGap=cf.minGap, speedFactor=cf.speedFactor, speedDev=cf.speedDev, actionStepLength=cf.actionStepLength, **lc.model_dump()))}/>")
+    lines.append(f"  <vTypeDistribution id=\"background\" vTypes=\"{' '.join(v.id for v in types)}\" "
+                 f"probabilities=\"{' '.join(str(v.probability) for v in types)}\"/>")
+    lines.append(f"  <vType {_attrs(dict(id='ego_expert', vClass='passenger', length=ego_length, width=ego_width, **EXPERT_VTYPE))}/>")
+    lines.append(f"  <vType {_attrs(dict(id='actor', vClass='passenger', length=4.8, width=1.9, carFollowModel='Krauss', accel=2.6, decel=4.5, emergencyDecel=9.0, sigma=0.0, tau=1.0, minGap=2.0, color='255,0,255'))}/>")
+    for i, fl in enumerate(sc.traffic.flows):
+        edges = route_edges(fl.route, meta, f"{sc.name}: traffic.flows.{i}.route")
+        lines.append(f"  <route id=\"flow_route_{i}\" edges=\"{' '.join(edges)}\"/>")
+        lines.append(f"  <flow {_attrs(dict(id=f'bg{i}', type='background', route=f'flow_route_{i}', begin=0, end=end, vehsPerHour=fl.vehs_per_hour, departLane=fl.depart_lane, departSpeed=fl.depart_speed, departPos='base'))}/>")
+    ped = sc.traffic.pedestrians
+    if ped.enabled and ped.persons_per_hour > 0:
+        for name, spec in sorted(meta.get("pedestrian_routes", {}).items()):
+            edges = spec["edges"] if isinstance(spec, dict) else spec
+            lines.append(f"  <personFlow {_attrs(dict(id=f'ped_{name}', begin=0, end=end, personsPerHour=ped.persons_per_hour))}>")
+            lines.append(f"    <walk edges=\"{' '.join(edges)}\"/>")
+            lines.append("  </personFlow>")
+    lines.append("</routes>")
+    path.write_text("\n".join(lines) + "\n")
+    return path
+
+
+@dataclass(frozen=True)
+class Surroundings:
+    """Raw reads of one step: the ego (as SUMO sees it) and the road users around it."""
+
+    ego_front_xy: np.ndarray  # (2,)
+    ego_yaw: float
+    ego_speed: float
+    ego_accel: float
+    ego_lane: str
+    agents: Agents
+
+
+class SumoSim:
+    """A running simulation. Use as a context manager so SUMO is always closed."""
+
+    def __init__(self, sc: Scenario, net_file: Path, additional: list[Path], demand: Path,
+                 run_dir: Path, gui: bool = False, lane_index: dict | None = None, capacity: int = 64):
+        self.sc, self.gui, self.capacity = sc, gui, capacity
+        self.lane_index = lane_index or {}
+        if gui:
+            import traci as tc
+        else:
+            import libsumo as tc
+        self.tc = tc
+        from libsumo import constants as K
+        self.K = K
+        cmd = [sumo_binary(gui), "-n", str(net_file), "-r", str(demand),
+               "--step-length", str(sc.step_s), "--seed", str(sc.seed), "--begin", "0",
+               "--collision.action", "warn", "--collision.mingap-factor", "0",
+               "--time-to-teleport", "-1", "--lanechange.duration", str(LANECHANGE_DURATION_S),
+               "--no-step-log", "true", "--duration-log.disable", "true",
+               "--log", str(run_dir / "sumo.log"), "--no-warnings", "false"]
+        if additional:
+            cmd += ["-a", ",".join(str(p) for p in additional)]
+        if gui:
+            cmd += ["--start", "--quit-on-end", "--delay", "50"]
+        tc.start(cmd)
+        self._uid: dict[str, int] = {}
+        self.names: list[str] = []
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.close()
+
+    def close(self) -> None:
+        try:
+            self.tc.close()
+        except Exception:
+            pass
+
+    @property
+    def time(self) -> float:
+        return float(self.tc.simulation.getTime())
+
+    def step(self) -> None:
+        self.tc.simulationStep()
+
+    def uid(self, name: str) -> int:
+        if name not in self._uid:
+            self._uid[name] = len(self.names)
+            self.names.append(name)
+        return self._uid[name]
+
+    # --- the ego -------------------------------------------------------------------------
+    def add_ego(self, edges: list[str], lane: int, pos_m: float, speed_mps: float, external: bool) -> None:
+        """Insert the ego on ``lane`` of the first edge at front-bumper position ``pos_m``,
+        clearing vehicles that would block insertion. The ego gets its full route."""
+        tc = self.tc
+        lane_id = f"{edges[0]}_{lane}"
+        for vid in tc.lane.getLastStepVehicleIDs(lane_id):
+            p = tc.vehicle.getLanePosition(vid)
+            if pos_m - 30.0 < p < pos_m + 15.0:
+                tc.vehicle.remove(vid)
+        tc.route.add("ego_route", edges)
+        tc.vehicle.add(EGO_ID, "ego_route", typeID="ego_expert", departLane=str(lane),
+                       departPos=str(pos_m), departSpeed=str(speed_mps))
+        tc.vehicle.setLaneChangeMode(EGO_ID, 0)  # the ego keeps its lane chain
+        if external:
+            tc.vehicle.setSpeedMode(EGO_ID, 0)
+            tc.vehicle.setColor(EGO_ID, (255, 0, 0, 255))
+        tc.vehicle.subscribeContext(EGO_ID, self.K.CMD_GET_VEHICLE_VARIABLE, SENSE_RADIUS_M, [
+            self.K.VAR_POSITION, self.K.VAR_ANGLE, self.K.VAR_SPEED, self.K.VAR_ACCELERATION,
+            self.K.VAR_LENGTH, self.K.VAR_WIDTH, self.K.VAR_LANE_ID, self.K.VAR_LANEPOSITION,
+            self.K.VAR_VEHICLECLASS])
+        self.step()
+        if EGO_ID not in tc.vehicle.getIDList():
+            raise RuntimeError(f"SUMO could not insert the ego on lane {lane_id} at {pos_m} m")
+
+    def move_ego(self, state: EgoState) -> None:
+        """Place the externally driven ego for the next step (moveToXY + its speed, so that
+        followers and neighbours react to it)."""
+        fx, fy = centre_to_front(state.x, state.y, state.yaw, state.length)
+        self.tc.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, yaw_to_angle(state.yaw), 3)
+        self.tc.vehicle.setPreviousSpeed(EGO_ID, max(state.v, 0.0), state.a)
+
+    def hand_to_expert(self, speed: float) -> None:
+        """Return the ego to SUMO's expert driver model (takeover or expert run)."""
+        self.tc.vehicle.setSpeedMode(EGO_ID, 31)
+        self.tc.vehicle.setSpeed(EGO_ID, -1)
+
+    def next_signals(self) -> list[tuple[str, float, str]]:
+        """(tls id, distance from the ego's front [m], state char) of the signals ahead on its route."""
+        return [(tls, float(dist), state) for tls, _, dist, state in self.tc.vehicle.getNextTLS(EGO_ID)]
+
+    # --- surroundings ---------------------------------------------------------------------
+    def read(self) -> Surroundings:
+        K, tc = self.K, self.tc
+        res = tc.vehicle.getContextSubscriptionResults(EGO_ID)
+        me = res[EGO_ID]
+        ego_yaw = float(angle_to_yaw(me[K.VAR_ANGLE]))
+        ego_front = np.asarray(me[K.VAR_POSITION], float)
+        rows = []
+        for vid, r in res.items():
+            if vid == EGO_ID:
+                continue
+            yaw = float(angle_to_yaw(r[K.VAR_ANGLE]))
+            length = float(r[K.VAR_LENGTH])
+            kind = AgentKind.CYCLIST if r[K.VAR_VEHICLECLASS] == "bicycle" else AgentKind.VEHICLE
+            rows.append((vid, kind, np.asarray(r[K.VAR_POSITION], float), yaw, float(r[K.VAR_SPEED]),
+                         float(r[K.VAR_ACCELERATION]), length, float(r[K.VAR_WIDTH]),
+                         r[K.VAR_LANE_ID], float(r[K.VAR_LANEPOSITION]) - length / 2.0))
+        for pid in tc.person.getIDList():
+            pos = np.asarray(tc.person.getPosition(pid), float)
+            if np.hypot(*(pos - ego_front)) > SENSE_RADIUS_M:
+                continue
+            yaw = float(angle_to_yaw(tc.person.getAngle(pid)))
+            rows.append((pid, AgentKind.PEDESTRIAN, pos, yaw, float(tc.person.getSpeed(pid)), 0.0,
+                         float(tc.person.getLength(pid)), float(tc.person.getWidth(pid)), "", 0.0))
+        agents = self._pack(rows, ego_front)
+        return Surroundings(ego_front_xy=ego_front, ego_yaw=ego_yaw, ego_speed=float(me[K.VAR_SPEED]),
+                            ego_accel=float(me[K.VAR_ACCELERATION]), ego_lane=me[K.VAR_LANE_ID], agents=agents)
+
+    def _pack(self, rows, ego_front) -> Agents:
+        n = self.capacity
+        out = Agents.empty(n)
+        if not rows:
+            return out
+        front = np.array([r[2] for r in rows])
+        yaw = np.array([r[3] for r in rows])
+        length = np.array([r[6] for r in rows])
+        centre = np.where(np.array([r[1] != AgentKind.PEDESTRIAN for r in rows])[:, None],
+                          front_to_centre(front, yaw, length), front)
+        order = np.argsort(np.hypot(*(centre - ego_front).T), kind="stable")[:n]
+        m = len(order)
+        ids = [rows[i][0] for i in order]
+        kind = out.kind.copy(); kind[:m] = [rows[i][1] for i in order]
+        xy = out.xy.copy(); xy[:m] = centre[order]
+        yw = out.yaw.copy(); yw[:m] = yaw[order]
+        v = out.v.copy(); v[:m] = [rows[i][4] for i in order]
+        a = out.a.copy(); a[:m] = [rows[i][5] for i in order]
+        ln = out.length.copy(); ln[:m] = length[order]
+        wd = out.width.copy(); wd[:m] = [rows[i][7] for i in order]
+        lane = out.lane.copy(); lane[:m] = [self.lane_index.get(rows[i][8], -1) for i in order]
+        ls = out.lane_s.copy(); ls[:m] = [rows[i][9] for i in order]
+        valid = out.valid.copy(); valid[:m] = True
+        return Agents(ids=tuple(ids) + ("",) * (n - m), kind=kind, xy=xy, yaw=yw, v=v, a=a,
+                      length=ln, width=wd, lane=lane, lane_s=ls, valid=valid)

@@ -1,0 +1,41 @@
+"""Planner construction by name: built-ins, or ``module:Class`` for a user's own planner."""
+from __future__ import annotations
+
+import importlib
+
+from driveirl.api import Planner
+
+BUILTIN = ("driveirl", "idm", "constant_speed")
+
+
+class PlannerLoadError(ValueError):
+    """The planner name or options are unusable; the message is one line."""
+
+
+def make_planner(name: str, options: dict | None = None) -> Planner:
+    options = dict(options or {})
+    try:
+        if name == "idm":
+            from driveirl.baselines import IDMPlanner
+            planner = IDMPlanner(**options)
+        elif name == "constant_speed":
+            from driveirl.baselines import ConstantSpeedPlanner
+            planner = ConstantSpeedPlanner(**options)
+        elif name == "driveirl":
+            from driveirl.planner import DriveIRLPlanner
+            planner = DriveIRLPlanner(**options)
+        elif ":" in name:
+            mod_name, _, cls_name = name.partition(":")
+            try:
+                cls = getattr(importlib.import_module(mod_name), cls_name)
+            except (ImportError, AttributeError) as err:
+                raise PlannerLoadError(f"cannot load planner '{name}': {err}") from None
+            planner = cls(**options)
+        else:
+            raise PlannerLoadError(
+                f"unknown planner '{name}' (expected one of {', '.join(BUILTIN)}, expert, or module:Class)")
+    except TypeError as err:
+        raise PlannerLoadError(f"planner '{name}': bad options {sorted(options)}: {err}") from None
+    if not isinstance(planner, Planner):
+        raise PlannerLoadError(f"planner '{name}' does not implement reset(map, route) and plan(inp)")
+    return planner

@@ -1,0 +1,21 @@
+# Fast test scenario: the straight road, light traffic, a lead that brakes hard.
+name: straight_follow
+network: straight
+duration_s: 20
+step_s: 0.1
+seed: 3
+warmup_s: 5
+ego:
+  route: main
+  start_lane: 1
+  start_pos_m: 60
+  speed_mps: 10
+traffic:
+  flows:
+    - {route: main, vehs_per_hour: 900}
+events:
+  - type: hard_brake
+    decel_mps2: 5.0
+    trigger: {at_s: 6}
+    lead_gap_m: 20
+planner: {name: idm}

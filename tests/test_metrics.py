@@ -1,0 +1,489 @@
+"""Unit tests of cosim.metrics on synthetic run logs with hand-computable answers (no SUMO)."""
+import json
+
+import numpy as np
+import pytest
+
+from cosim import metrics as M
+from cosim.runlog import MODE_PLANNER, RunLog
+from driveirl.geometry import wrap_angle
+
+DT = 0.1
+EGO_L, EGO_W = 4.8, 1.9
+
+
+def make_log(
+    ego_xy,
+    ego_yaw=None,
+    ego_v=None,
+    ego_a=None,
+    dt=DT,
+    agents_xy=None,  # (T, N, 2) or (N, 2) (held constant)
+    agents_yaw=None,
+    agents_v=None,
+    agents_length=4.0,
+    agents_width=2.0,
+    agents_kind=0,
+    agents_valid=None,
+    offroad_m=None,
+    speed_limit=15.0,
+    route_xy=None,
+    t0=0.0,
+) -> RunLog:
+    ego_xy = np.asarray(ego_xy, float)
+    T = ego_xy.shape[0]
+    ego_yaw = np.zeros(T) if ego_yaw is None else np.broadcast_to(np.asarray(ego_yaw, float), (T,)).copy()
+    if ego_v is None:  # speed from the positions
+        d = np.linalg.norm(np.gradient(ego_xy, dt, axis=0), axis=1) if T > 1 else np.zeros(T)
+        ego_v = d
+    ego_v = np.broadcast_to(np.asarray(ego_v, float), (T,)).copy()
+    ego_a = np.zeros(T) if ego_a is None else np.broadcast_to(np.asarray(ego_a, float), (T,)).copy()
+    if agents_xy is None:
+        agents_xy = np.zeros((T, 0, 2))
+    agents_xy = np.asarray(agents_xy, float)
+    if agents_xy.ndim == 2:
+        agents_xy = np.repeat(agents_xy[None], T, axis=0)
+    N = agents_xy.shape[1]
+
+    def per_agent(x, default=0.0):
+        x = default if x is None else x
+        return np.broadcast_to(np.asarray(x, float), (T, N)).copy()
+
+    if route_xy is None:
+        route_xy = np.array([[-100.0, 0.0], [1000.0, 0.0]])
+    route_xy = np.asarray(route_xy, float)
+    route_s = np.concatenate([[0.0], np.cumsum(np.linalg.norm(np.diff(route_xy, axis=0), axis=1))])
+    H = 3
+    return RunLog(
+        dt=dt,
+        t=t0 + np.arange(T) * dt,
+        ego_xy=ego_xy,
+        ego_yaw=ego_yaw,
+        ego_v=ego_v,
+        ego_a=ego_a,
+        ego_steer=np.zeros(T),
+        ego_mode=np.full(T, MODE_PLANNER, np.int8),
+        ego_length=EGO_L,
+        ego_width=EGO_W,
+        offroad_m=np.zeros(T) if offroad_m is None else np.broadcast_to(np.asarray(offroad_m, float), (T,)).copy(),
+        speed_limit=np.broadcast_to(np.asarray(speed_limit, float), (T,)).copy(),
+        agents_uid=np.tile(np.arange(N, dtype=np.int32), (T, 1)),
+        agents_kind=np.broadcast_to(np.asarray(agents_kind, np.int8), (T, N)).copy(),
+        agents_xy=agents_xy,
+        agents_yaw=per_agent(agents_yaw),
+        agents_v=per_agent(agents_v),
+        agents_length=per_agent(agents_length),
+        agents_width=per_agent(agents_width),
+        agents_valid=np.ones((T, N), bool) if agents_valid is None else np.broadcast_to(np.asarray(agents_valid, bool), (T, N)).copy(),
+        agent_names=np.array([f"veh{i}" for i in range(N)]),
+        route_xy=route_xy,
+        route_s=route_s,
+        plan_xy=np.full((T, H, 2), np.nan),
+        plan_ms=np.full(T, np.nan),
+        plan_status=np.array([""] * T),
+    )
+
+
+def straight(T=50, v=10.0, x0=0.0, y=0.0, yaw=0.0, dt=DT):
+    t = np.arange(T) * dt
+    return np.stack([x0 + v * t * np.cos(yaw), y + v * t * np.sin(yaw)], axis=1)
+
+
+# ---- lead gap / tailgating ----------------------------------------------------------------
+# ego front bumper at x = 2.4; agent length 4 -> centre at 2.4 + gap + 2
+@pytest.mark.parametrize("gap, tailgate", [(1.4, True), (1.6, False)])
+def test_lead_gap_tailgate(gap, tailgate):
+    log = make_log(np.zeros((5, 2)), ego_v=0.0, agents_xy=[[2.4 + gap + 2.0, 0.0]])
+    g = M.lead_gap(log)
+    assert g == pytest.approx(np.full(5, gap))
+    m = M.compute_metrics(log)
+    assert m["tailgate"] is tailgate
+    assert m["min_gap_m"] == pytest.approx(gap)
+    assert m["safety"] == pytest.approx(0.75 if tailgate else 1.0)
+
+
+def test_lead_gap_rotated_and_corridor():
+    # ego heading +y: ego frame (x_e, y_e) -> map (-y_e, x_e). Agent 0 straight ahead at gap
+    # 1.4, agent 1 ahead but 3.5 m to the left (outside the corridor (1.9 + 2) / 2 = 1.95),
+    # agent 2 behind.
+    agents = np.array([[0.0, 2.4 + 1.4 + 2.0], [-3.5, 6.0], [0.0, -8.0]])
+    log = make_log(np.zeros((3, 2)), ego_yaw=np.pi / 2, ego_v=0.0, agents_xy=agents, agents_yaw=np.pi / 2)
+    assert M.lead_gap(log) == pytest.approx(np.full(3, 1.4))
+    # the corridor edge: lateral 1.9 overlaps, 2.0 does not
+    log2 = make_log(np.zeros((1, 2)), ego_v=0.0, agents_xy=[[10.0, 1.9]])
+    assert M.lead_gap(log2)[0] == pytest.approx(10.0 - 2.0 - 2.4)
+    log3 = make_log(np.zeros((1, 2)), ego_v=0.0, agents_xy=[[10.0, 2.0]])
+    assert np.isinf(M.lead_gap(log3)[0])
+    assert M.compute_metrics(log3)["min_gap_m"] is None
+
+
+def test_invalid_agents_are_ignored():
+    log = make_log(np.zeros((4, 2)), ego_v=1.0, agents_xy=[[3.0, 0.0]], agents_valid=False)
+    assert np.isinf(M.lead_gap(log)).all()
+    assert M.collisions(log) == (False, False, None)
+    assert np.isinf(M.min_ttc(log)[1])
+
+
+# ---- collisions ---------------------------------------------------------------------------
+def test_front_collision():
+    # agent centre 4 m ahead: boxes overlap (2.4 + 2 > 4)
+    log = make_log(np.zeros((5, 2)), ego_v=1.0, agents_xy=[[4.0, 0.0]])
+    any_c, front, first = M.collisions(log)
+    assert any_c and front and first == 0
+    m = M.compute_metrics(log)
+    assert m["collision"] and m["any_collision"]
+    assert m["nuplan_score"] == 0.0
+    assert m["nuplan_no_at_fault_collision"] == 0.0
+    assert m["min_ttc_s"] == 0.0  # overlapping while moving -> TTC 0
+
+
+def test_rear_collision_is_not_front():
+    # an agent drives into the ego from behind at step 3
+    T = 6
+    ax = np.array([-12.0, -10.0, -8.0, -4.0, -4.0, -4.0])
+    log = make_log(np.zeros((T, 2)), ego_v=0.0, agents_xy=np.stack([ax, np.zeros(T)], 1)[:, None, :])
+    any_c, front, first = M.collisions(log)
+    assert any_c and not front and first == 3
+    m = M.compute_metrics(log)
+    assert m["any_collision"] and not m["collision"]
+    assert m["first_collision_t_s"] == pytest.approx(0.3)
+    assert m["first_front_collision_t_s"] is None
+    assert m["nuplan_no_at_fault_collision"] == 1.0
+
+
+def test_collision_boundary():
+    # bumper gap -1 cm (overlap) vs +1 cm
+    assert M.collisions(make_log(np.zeros((1, 2)), ego_v=0.0, agents_xy=[[4.39, 0.0]])).front_collision
+    assert not M.collisions(make_log(np.zeros((1, 2)), ego_v=0.0, agents_xy=[[4.41, 0.0]])).any_collision
+
+
+# ---- time to collision --------------------------------------------------------------------
+def test_ttc_constant_closing_speed():
+    # ego 10 m/s, lead 5 m/s, bumper gap 10 m -> TTC 2.0 s; the gap shrinks 0.5 m per 0.1 s
+    # step, so the TTC drops by 0.1 s per step
+    T = 5
+    ego = straight(T, v=10.0)
+    lead0 = 2.4 + 10.0 + 2.0
+    lead = np.stack([lead0 + 5.0 * np.arange(T) * DT, np.zeros(T)], 1)[:, None, :]
+    log = make_log(ego, ego_v=10.0, agents_xy=lead, agents_v=5.0)
+    ttc, tmin = M.min_ttc(log)
+    expected = 2.0 - np.arange(T) * DT
+    assert np.all(np.abs(ttc - expected) <= DT + 1e-9)
+    assert tmin == pytest.approx(expected[-1], abs=DT + 1e-9)
+    m = M.compute_metrics(log)
+    assert m["ttc_within_bound"] and m["nuplan_ttc_within_bound"] == 1.0
+
+
+def test_ttc_below_bound_and_exclusions():
+    # gap 4 m, closing 5 m/s -> TTC 0.8 s < 0.95 s
+    log = make_log(straight(1, v=5.0), ego_v=5.0, agents_xy=[[2.4 + 4.0 + 2.0, 0.0]], agents_v=0.0)
+    assert M.min_ttc(log)[1] == pytest.approx(0.8, abs=DT + 1e-9)
+    m = M.compute_metrics(log)
+    assert not m["ttc_within_bound"] and m["safety"] == pytest.approx(0.75)
+    # the same with a stopped ego: no TTC
+    log = make_log(straight(1, v=0.0), ego_v=0.0, agents_xy=[[2.4 + 4.0 + 2.0, 0.0]], agents_v=-5.0, agents_yaw=0.0)
+    assert np.isinf(M.min_ttc(log)[1])
+    # an agent behind closing in is ignored
+    log = make_log(straight(1, v=1.0), ego_v=1.0, agents_xy=[[-8.0, 0.0]], agents_v=10.0)
+    assert np.isinf(M.min_ttc(log)[1])
+    assert M.compute_metrics(log)["min_ttc_s"] is None
+    # beyond the 3 s horizon: gap 20 m closing 5 m/s -> 4 s
+    log = make_log(straight(1, v=5.0), ego_v=5.0, agents_xy=[[2.4 + 20.0 + 2.0, 0.0]])
+    assert np.isinf(M.min_ttc(log)[1])
+
+
+def test_ttc_crossing_agent():
+    # agent crossing from the right, heading +y; ego 10 m/s along +x.
+    # ego front at 2.4 + 10 t; agent (length 4, width 2) centre at x = 22, y = -20 + 10 t.
+    # x-overlap needs 2.4 + 10 t >= 21 -> t >= 1.86; y-overlap needs -20 + 10 t + 2 >= -0.95
+    # -> t >= 1.705; the agent clears y when -20 + 10 t - 2 > 0.95 -> t > 2.295 -> TTC = 1.9
+    log = make_log(straight(1, v=10.0), ego_v=10.0, agents_xy=[[22.0, -20.0]], agents_yaw=np.pi / 2, agents_v=10.0)
+    assert M.min_ttc(log)[1] == pytest.approx(1.9, abs=1e-9)
+
+
+# ---- comfort ------------------------------------------------------------------------------
+def _accel_log(jerk, T=60, v0=5.0):
+    # a = jerk * t, v = v0 + jerk t^2 / 2, x = v0 t + jerk t^3 / 6
+    t = np.arange(T) * DT
+    x = v0 * t + jerk * t**3 / 6.0
+    v = v0 + jerk * t**2 / 2.0
+    return make_log(np.stack([x, np.zeros(T)], 1), ego_v=v, ego_a=jerk * t, speed_limit=100.0)
+
+
+def test_constant_jerk_passes():
+    log = _accel_log(0.5, T=40)  # a up to 1.95 m/s^2 < 2.40
+    sig = M.comfort_signals(log)
+    w = M.savgol_window(log.n_steps, DT)
+    assert w == 15
+    interior = slice(w // 2, -(w // 2))
+    assert np.max(np.abs(sig["jerk_lon"][interior])) == pytest.approx(0.5, abs=1e-6)
+    # a polynomial of degree 2 in v is fitted exactly, ends included
+    assert sig["jerk_lon"] == pytest.approx(np.full(40, 0.5), abs=1e-6)
+    assert sig["lon_accel"] == pytest.approx(0.5 * log.t, abs=1e-6)
+    assert sig["jerk"] == pytest.approx(np.full(40, 0.5), abs=1e-6)
+    m = M.compute_metrics(log)
+    assert m["comfortable"] and m["comfort"] == 1.0
+    assert m["comfort_max_abs_jerk_lon"] == pytest.approx(0.5, abs=1e-6)
+
+
+def test_constant_jerk_fails():
+    log = _accel_log(5.0, T=8)  # a up to 3.5 m/s^2 (> 2.40) and jerk 5 > 4.13
+    m = M.compute_metrics(log)
+    assert m["comfort_max_abs_jerk_lon"] == pytest.approx(5.0, abs=1e-6)
+    assert not m["comfort_jerk_lon_ok"]
+    assert not m["comfort_lon_accel_ok"]
+    assert m["comfort_jerk_ok"]  # 5 < 8.37
+    assert m["comfort_lat_accel_ok"] and m["comfort_yaw_rate_ok"]
+    assert m["comfort"] == pytest.approx(4 / 6)
+    assert not m["comfortable"]
+
+
+def test_ends_do_not_blow_up_with_noise():
+    # constant speed with small speed noise: jerk must stay small everywhere, ends included
+    rng = np.random.default_rng(0)
+    T = 100
+    v = 10.0 + rng.normal(0.0, 0.01, T)
+    log = make_log(straight(T, v=10.0), ego_v=v)
+    sig = M.comfort_signals(log)
+    assert np.max(np.abs(sig["jerk_lon"])) < 1.0
+    assert M.comfort_checks(sig)["jerk_lon"]
+
+
+def test_circle_lateral_accel_and_yaw_rate():
+    R, v, T = 20.0, 8.0, 80
+    w = v / R
+    t = np.arange(T) * DT
+    th = w * t
+    xy = np.stack([R * np.sin(th), R * (1 - np.cos(th))], 1)  # CCW from the origin heading +x
+    log = make_log(xy, ego_yaw=th, ego_v=v, route_xy=xy)
+    sig = M.comfort_signals(log)
+    assert sig["lat_accel"] == pytest.approx(np.full(T, v**2 / R), rel=1e-9)  # 3.2 m/s^2
+    assert sig["yaw_rate"] == pytest.approx(np.full(T, v / R), rel=1e-9)  # 0.4 rad/s
+    assert np.abs(sig["yaw_accel"]).max() < 1e-9
+    assert np.abs(sig["jerk"]).max() < 1e-9
+    m = M.compute_metrics(log)
+    assert m["comfortable"]
+    # tighter circle: 12 m/s on R = 20 -> 7.2 m/s^2 lateral, 0.6 rad/s
+    log = make_log(xy, ego_yaw=th * 1.5, ego_v=12.0)
+    m = M.compute_metrics(log)
+    assert m["comfort_max_abs_lat_accel"] == pytest.approx(7.2)
+    assert not m["comfort_lat_accel_ok"] and m["comfort_yaw_rate_ok"]
+
+
+def test_yaw_wraps_around_pi():
+    # yaw crossing +-pi must not create a spike
+    R, v, T = 20.0, 8.0, 200
+    t = np.arange(T) * DT
+    th = (v / R) * t + 2.5
+    log = make_log(np.zeros((T, 2)), ego_yaw=wrap_angle(th), ego_v=v)
+    sig = M.comfort_signals(log)
+    assert sig["yaw_rate"] == pytest.approx(np.full(T, v / R), rel=1e-9)
+
+
+def test_short_log_shrinks_window():
+    log = _accel_log(0.5, T=6)
+    assert M.savgol_window(6, DT) == 5
+    sig = M.comfort_signals(log)
+    assert sig["jerk_lon"] == pytest.approx(np.full(6, 0.5), abs=1e-6)
+    # two steps or one: no derivative, no crash
+    for T in (1, 2):
+        m = M.compute_metrics(make_log(straight(T), ego_v=10.0))
+        assert m["comfort_max_abs_jerk"] == 0.0 and m["comfortable"]
+
+
+# ---- progress -----------------------------------------------------------------------------
+def test_progress_straight_route():
+    T = 51  # 5 s at 10 m/s -> 50 m
+    log = make_log(straight(T, v=10.0), ego_v=10.0)
+    prog, dev = M.progress(log)
+    assert prog == pytest.approx(50.0)
+    assert dev == pytest.approx(0.0)
+    m = M.compute_metrics(log)
+    assert m["progress"] == 1.0 and m["distance_m"] == pytest.approx(50.0)
+    assert m["route_progress_m"] == pytest.approx(50.0)
+
+
+def test_parallel_offset_fails_progress():
+    log = make_log(straight(51, v=10.0, y=5.0), ego_v=10.0)
+    prog, dev = M.progress(log)
+    assert prog == pytest.approx(50.0) and dev == pytest.approx(5.0)
+    m = M.compute_metrics(log)
+    assert m["progress"] == 0.5 and not m["on_route"] and m["progress_made"]
+
+
+def test_standing_still_fails_progress():
+    m = M.compute_metrics(make_log(np.zeros((30, 2)), ego_v=0.0))
+    assert m["progress"] == 0.5 and m["route_progress_m"] == 0.0
+
+
+def test_progress_bent_route():
+    route = np.array([[0.0, 0.0], [20.0, 0.0], [20.0, 50.0]])
+    xy = np.array([[5.0, 0.5], [20.0, 0.0], [19.5, 10.0]])
+    log = make_log(xy, ego_v=10.0, route_xy=route)
+    prog, dev = M.progress(log)
+    assert prog == pytest.approx(30.0 - 5.0)
+    assert dev == pytest.approx(0.5)
+
+
+# ---- L2 with yaw --------------------------------------------------------------------------
+def test_l2_with_yaw():
+    T = 30
+    ego = make_log(straight(T, v=10.0, y=1.0), ego_yaw=0.2, ego_v=10.0)
+    expert = make_log(straight(T, v=10.0), ego_yaw=0.0, ego_v=10.0)
+    assert M.l2_with_yaw(ego, expert) == pytest.approx(1.0 + 2.5 * 0.2)
+    m = M.compute_metrics(ego, expert)
+    assert m["l2_yaw_m"] == pytest.approx(1.5) and m["l2_m"] == pytest.approx(1.0)
+    assert M.compute_metrics(ego)["l2_yaw_m"] is None
+
+
+def test_l2_aligns_by_time_and_wraps():
+    T = 20
+    ego = make_log(straight(T, v=10.0), ego_yaw=np.pi - 0.1, ego_v=10.0)
+    # expert log starts 5 steps later and is longer; same positions at the same times
+    exp_xy = straight(T + 10, v=10.0)[5:]
+    expert = make_log(exp_xy, ego_yaw=-np.pi + 0.1, ego_v=10.0, t0=5 * DT)
+    assert M.l2_with_yaw(ego, expert) == pytest.approx(2.5 * 0.2)
+    with pytest.raises(ValueError):
+        M.l2_with_yaw(ego, make_log(straight(T), dt=0.2))
+
+
+# ---- speed limit --------------------------------------------------------------------------
+def test_speed_limit_compliance():
+    # 101 steps (10 s); 2 m/s over the limit during 21 steps:
+    # loss = 21 * 2 * 0.1 / (2.23 * 10)
+    T = 101
+    v = np.full(T, 10.0)
+    v[40:61] = 12.0
+    log = make_log(straight(T, v=10.0), ego_v=v, speed_limit=10.0)
+    expected = 1.0 - 21 * 2.0 * 0.1 / (2.23 * 10.0)
+    assert M.speed_limit_compliance(log) == pytest.approx(expected)
+    m = M.compute_metrics(log)
+    assert m["nuplan_speed_limit_compliance"] == pytest.approx(expected)
+    assert m["max_overspeed_mps"] == pytest.approx(2.0)
+    # far over the limit all the time -> clipped at 0
+    assert M.speed_limit_compliance(make_log(straight(T), ego_v=30.0, speed_limit=10.0)) == 0.0
+    # at or under the limit -> 1; unknown limit -> 1
+    assert M.speed_limit_compliance(make_log(straight(T), ego_v=10.0, speed_limit=10.0)) == 1.0
+    assert M.speed_limit_compliance(make_log(straight(T), ego_v=30.0, speed_limit=np.nan)) == 1.0
+
+
+# ---- driving direction --------------------------------------------------------------------
+@pytest.mark.parametrize("v_back, score", [(1.0, 1.0), (3.0, 0.5), (8.0, 0.0)])
+def test_driving_direction_reversing(v_back, score):
+    # reverse along the route for 3 s: backward progress per 1 s window = v_back
+    T = 31
+    xy = straight(T, v=-v_back, x0=50.0)
+    log = make_log(xy, ego_yaw=0.0, ego_v=v_back)
+    assert M.backward_progress(log) == pytest.approx(v_back)
+    assert M.driving_direction_compliance(log) == score
+    m = M.compute_metrics(log)
+    assert m["nuplan_driving_direction_compliance"] == score
+    assert m["route_progress_m"] == pytest.approx(-3.0 * v_back)
+    assert m["nuplan_score"] == 0.0  # never made progress either
+
+
+def test_forward_driving_direction_is_compliant():
+    log = make_log(straight(31, v=10.0), ego_v=10.0)
+    assert M.backward_progress(log) == 0.0 and M.driving_direction_compliance(log) == 1.0
+
+
+# ---- progress ratio -----------------------------------------------------------------------
+def test_progress_ratio():
+    assert M.progress_ratio(10.0, None) == 1.0
+    assert M.progress_ratio(25.0, 50.0) == pytest.approx(0.5)
+    assert M.progress_ratio(80.0, 50.0) == 1.0
+    assert M.progress_ratio(0.0, 0.5) == 1.0  # expert did not move
+    assert M.progress_ratio(-3.0, 0.5) == 0.0  # ego drove backwards
+    assert M.progress_ratio(-3.0, None) == 0.0  # ... with or without an expert
+    assert M.progress_ratio(-1.0, None) == 1.0
+    assert M.progress_ratio(5.0, 50.0) == pytest.approx(0.1)
+
+
+def test_making_progress_multiplier():
+    T = 51
+    expert = make_log(straight(T, v=10.0), ego_v=10.0)  # 50 m
+    slow = make_log(straight(T, v=1.5), ego_v=1.5)  # 7.5 m -> ratio 0.15 < 0.2
+    m = M.compute_metrics(slow, expert)
+    assert m["expert_route_progress_m"] == pytest.approx(50.0)
+    assert m["nuplan_progress_ratio"] == pytest.approx(0.15)
+    assert m["nuplan_making_progress"] == 0.0 and m["nuplan_score"] == 0.0
+    half = make_log(straight(T, v=5.0), ego_v=5.0)  # ratio 0.5
+    m = M.compute_metrics(half, expert)
+    assert m["nuplan_score"] == pytest.approx((5 * 0.5 + 5 + 4 + 2) / 16)
+
+
+# ---- nuPlan score -------------------------------------------------------------------------
+def test_nuplan_score_perfect_run():
+    T = 101
+    lead = np.stack([40.0 + 10.0 * np.arange(T) * DT, np.zeros(T)], 1)[:, None, :]
+    log = make_log(straight(T, v=10.0), ego_v=10.0, agents_xy=lead, agents_v=10.0, speed_limit=15.0)
+    m = M.compute_metrics(log, log)
+    assert m["nuplan_score"] == 1.0
+    assert m["safety"] == 1.0 and m["comfort"] == 1.0 and m["progress"] == 1.0
+    assert m["l2_yaw_m"] == 0.0
+    assert m["min_ttc_s"] is None and m["min_gap_m"] == pytest.approx(40.0 - 4.4)
+
+
+def test_nuplan_score_colliding_run():
+    # ego 10 m/s into a stopped car 20 m ahead; hits it at t = (20 - 4.4) / 10 = 1.56 s
+    T = 31
+    log = make_log(straight(T, v=10.0), ego_v=10.0, agents_xy=[[20.0, 0.0]])
+    m = M.compute_metrics(log)
+    assert m["collision"] and m["nuplan_score"] == 0.0
+    assert m["first_front_collision_t_s"] == pytest.approx(1.6)
+    assert m["min_ttc_s"] == 0.0 and m["safety"] < 1.0
+
+
+def test_offroad_threshold():
+    log = make_log(straight(31, v=10.0), ego_v=10.0, offroad_m=0.3)
+    m = M.compute_metrics(log)
+    assert not m["offroad"] and m["nuplan_drivable_area_compliance"] == 1.0
+    offr = np.zeros(31)
+    offr[10] = 0.31
+    m = M.compute_metrics(make_log(straight(31, v=10.0), ego_v=10.0, offroad_m=offr))
+    assert m["offroad"] and m["nuplan_score"] == 0.0 and m["safety"] == 0.75
+    assert m["offroad_max_m"] == pytest.approx(0.31)
+
+
+# ---- output contract ----------------------------------------------------------------------
+REQUIRED = [
+    "safety", "comfort", "progress", "l2_yaw_m", "collision", "any_collision", "tailgate", "min_ttc_s",
+    "min_gap_m", "distance_m", "route_progress_m", "max_route_deviation_m", "offroad_max_m", "nuplan_score",
+    "comfort_max_abs_jerk_lon", "comfort_max_abs_jerk", "comfort_max_abs_lat_accel", "comfort_max_abs_yaw_rate",
+    "comfort_max_abs_yaw_accel", "comfort_min_lon_accel", "comfort_max_lon_accel",
+    "nuplan_no_at_fault_collision", "nuplan_drivable_area_compliance", "nuplan_driving_direction_compliance",
+    "nuplan_making_progress", "nuplan_progress_ratio", "nuplan_ttc_within_bound",
+    "nuplan_speed_limit_compliance", "nuplan_comfortable",
+]
+
+
+def _busy_log():
+    rng = np.random.default_rng(1)
+    T, N = 80, 6
+    ego = straight(T, v=8.0)
+    ax = rng.uniform(-30, 60, (1, N)) + 6.0 * np.arange(T)[:, None] * DT
+    ay = rng.choice([-3.5, 0.0, 3.5], (1, N)) * np.ones((T, 1))
+    valid = rng.random((T, N)) > 0.2
+    return make_log(ego, ego_v=8.0 + rng.normal(0, 0.05, T), agents_xy=np.stack([ax, ay], -1),
+                    agents_v=6.0, agents_valid=valid, agents_kind=[0, 1, 2, 0, 0, 1],
+                    offroad_m=rng.uniform(0, 0.2, T), speed_limit=7.5)
+
+
+def test_compute_metrics_json_and_deterministic():
+    log = _busy_log()
+    expert = make_log(straight(90, v=9.0), ego_v=9.0)
+    for exp in (None, expert):
+        a = M.compute_metrics(log, exp)
+        b = M.compute_metrics(log, exp)
+        assert a == b
+        assert json.loads(json.dumps(a, allow_nan=False)) == a
+        for k in REQUIRED:
+            assert k in a, k
+        for k, v in a.items():
+            assert v is None or type(v) in (float, bool), (k, type(v))
+
+
+def test_roundtrip_through_npz(tmp_path):
+    log = _busy_log()
+    log.save(tmp_path / "log.npz")
+    assert M.compute_metrics(RunLog.load(tmp_path / "log.npz")) == M.compute_metrics(log)
