@@ -69,8 +69,12 @@ def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)
-    except (ScenarioError, RouteError, PlannerLoadError, UsageError) as err:
+    except ScenarioError as err:
         print(f"cosim: error: {err}", file=sys.stderr)
+        return 2
+    except (RouteError, PlannerLoadError, UsageError) as err:
+        where = f"{args.scenario}: " if getattr(args, "scenario", None) else ""
+        print(f"cosim: error: {where}{err}", file=sys.stderr)
         return 2
     except KeyboardInterrupt:
         print("cosim: interrupted", file=sys.stderr)

@@ -45,7 +45,8 @@ def _interp(traj: Trajectory, t: float) -> tuple[float, float, float, float, flo
 def track(state: EgoState, traj: Trajectory, gains: TrackerGains = TrackerGains(),
           limits: VehicleLimits = VehicleLimits()) -> tuple[float, float]:
     """Desired (acceleration [m/s^2], steering angle [rad]) to follow ``traj`` from ``state``."""
-    x_r, y_r, v_r, a_r, _ = _interp(traj, state.t + gains.preview_s)
+    _, _, v_r, a_r, _ = _interp(traj, state.t + gains.preview_s)
+    x_r, y_r, _, _, _ = _interp(traj, state.t)  # where the plan says the ego should be now
     c, s = math.cos(state.yaw), math.sin(state.yaw)
     e_lon = (x_r - state.x) * c + (y_r - state.y) * s
     a_cmd = a_r + gains.k_speed * (v_r - state.v) + gains.k_pos * e_lon

@@ -63,7 +63,7 @@ def run_scenario(sc: Scenario, planner: str, options: dict, out_dir: Path, gui: 
     record = {
         "scenario": sc.name, "planner": planner, "planner_options": options, "seed": sc.seed,
         **metrics,
-        "end_reason": out.end_reason, "steps": out.log.n_steps, "events": out.events,
+        "end_reason": out.end_reason, "steps": out.log.n_steps, "sumo_teleports": out.teleports, "events": out.events,
         "planner_info": out.planner_info, **_checkpoint_info(out.planner_info),
         "resolved_scenario": sc.model_dump(mode="json"), "versions": versions(),
     }

@@ -50,6 +50,7 @@ class RunOutput:
     events: list[dict]
     plan_ms: list[float] = field(default_factory=list)
     planner_info: dict = field(default_factory=dict)
+    teleports: int = 0  # SUMO teleports during the run (must stay 0: --time-to-teleport -1)
     wall_s: float = 0.0
 
 
@@ -67,7 +68,7 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
     wall0 = time.perf_counter()
     files = network_files(sc.network)
     net_map = load_net_map(str(files.net))
-    edges = route_edges(sc.ego.route, files.meta, f"scenario {sc.name}: ego.route")
+    edges = route_edges(sc.ego.route, files.meta, "field 'ego.route'")
     route = build_route(net_map, edges, sc.ego.start_lane)
     run_dir = Path(run_dir) if run_dir else Path("results/cache/tmp")
     run_dir.mkdir(parents=True, exist_ok=True)
@@ -99,6 +100,7 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
         plan_ms: list[float] = []
         end_reason = "duration"
         info: dict = {}
+        teleports = 0
         for k in range(n_steps):
             t = k * dt
             if k > 0:
@@ -141,9 +143,10 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
                 ego = vehicle_step(ego, a_cmd, steer, dt)
                 sim.move_ego(ego)
             sim.step()
+            teleports += sim.tc.simulation.getStartingTeleportNumber()
         log = _to_log(rows, dt, ego, route, sim.names)
     return RunOutput(log=log, end_reason=end_reason, events=[dict(e.record) for e in events],
-                     plan_ms=plan_ms, planner_info=info, wall_s=time.perf_counter() - wall0)
+                     plan_ms=plan_ms, planner_info=info, teleports=teleports, wall_s=time.perf_counter() - wall0)
 
 
 def _append(rows, sim: SumoSim, ego: EgoState, agents, net_map, route, s_ego, plan, ms, status, external):

@@ -64,7 +64,7 @@ def write_demand(sc: Scenario, meta: dict, path: Path, ego_length: float, ego_wi
     lines.append(f"  <vType {_attrs(dict(id='ego_expert', vClass='passenger', length=ego_length, width=ego_width, **EXPERT_VTYPE))}/>")
     lines.append(f"  <vType {_attrs(dict(id='actor', vClass='passenger', length=4.8, width=1.9, carFollowModel='Krauss', accel=2.6, decel=4.5, emergencyDecel=9.0, sigma=0.0, tau=1.0, minGap=2.0, color='255,0,255'))}/>")
     for i, fl in enumerate(sc.traffic.flows):
-        edges = route_edges(fl.route, meta, f"{sc.name}: traffic.flows.{i}.route")
+        edges = route_edges(fl.route, meta, f"field 'traffic.flows.{i}.route'")
         lines.append(f"  <route id=\"flow_route_{i}\" edges=\"{' '.join(edges)}\"/>")
         lines.append(f"  <flow {_attrs(dict(id=f'bg{i}', type='background', route=f'flow_route_{i}', begin=0, end=end, vehsPerHour=fl.vehs_per_hour, departLane=fl.depart_lane, departSpeed=fl.depart_speed, departPos='base'))}/>")
     ped = sc.traffic.pedestrians

@@ -94,7 +94,7 @@ def lane_chain(net, edges: list[str], start_lane: int) -> list[str]:
     try:
         lane = net.getEdge(edges[0]).getLane(start_lane)
     except (KeyError, IndexError):
-        raise RouteError(f"edge '{edges[0]}' has no lane {start_lane}") from None
+        raise RouteError(f"field 'ego.start_lane': edge '{edges[0]}' has no lane {start_lane}") from None
     chain = [lane.getID()]
     for nxt in edges[1:]:
         conns = [c for c in lane.getOutgoing() if c.getToLane().getEdge().getID() == nxt]

@@ -1,0 +1,39 @@
+"""Tiny scripted planners for integration tests (also exercise --planner module:Class)."""
+from __future__ import annotations
+
+import numpy as np
+
+from driveirl.api import PlannerInput, PlanResult, Trajectory
+from driveirl.baselines import ConstantSpeedPlanner
+
+
+class BrakeAt(ConstantSpeedPlanner):
+    """Cruise at the current speed, then from ``t_brake_s`` brake at ``decel_mps2`` to a stop."""
+
+    name = "brake_at"
+
+    def __init__(self, t_brake_s: float = 3.0, decel_mps2: float = 3.0):
+        super().__init__()
+        self.t_brake_s, self.decel = t_brake_s, decel_mps2
+
+    def plan(self, inp: PlannerInput) -> PlanResult:
+        s0 = self._ego_s(inp)
+        n = int(round(self.horizon_s / self.step_s)) + 1
+        t = inp.t + self.step_s * np.arange(n)
+        a = np.where(t >= self.t_brake_s, -self.decel, 0.0)
+        v = np.maximum(0.0, inp.ego.v + np.concatenate([[0.0], np.cumsum(a[:-1] * self.step_s)]))
+        a = np.where(v > 0.0, a, 0.0)
+        s = s0 + np.concatenate([[0.0], np.cumsum(0.5 * (v[1:] + v[:-1]) * self.step_s)])
+        return PlanResult(trajectory=self._along(s0, s, v, a, inp.t, self.step_s))
+
+
+class Broken:
+    """Raises on the first plan call (the harness must report, not hide, planner errors)."""
+
+    name = "broken"
+
+    def reset(self, map, route):
+        pass
+
+    def plan(self, inp):
+        raise RuntimeError("planner exploded")

@@ -1,0 +1,60 @@
+"""The cosim command line: bad input is one line on stderr and exit code 2."""
+from __future__ import annotations
+
+import subprocess
+import sys
+
+import pytest
+
+from cosim.cli import main
+
+
+def _write(tmp_path, text: str):
+    p = tmp_path / "s.yaml"
+    p.write_text(text)
+    return str(p)
+
+
+BASE = """name: t
+network: straight
+duration_s: 2
+warmup_s: 1
+ego: {route: main, start_lane: 1}
+"""
+
+
+@pytest.mark.parametrize("text, needle", [
+    (BASE + "bogus: 1\n", "field 'bogus': unknown key"),
+    (BASE.replace("duration_s: 2", "duration_s: -1"), "field 'duration_s'"),
+    (BASE + "events: [{type: cut_in, gap_m: 'far'}]\n", "field 'events.0.gap_m'"),
+    (BASE + "events: [{type: teleport}]\n", "field 'events.0'"),
+    (BASE.replace("route: main", "route: nowhere"), "unknown route 'nowhere'"),
+    (BASE.replace("start_lane: 1", "start_lane: 7"), "has no lane 7"),
+    ("name: [unclosed\n", "not valid YAML"),
+])
+def test_bad_scenario_is_one_line_exit_2(tmp_path, capsys, text, needle):
+    path = _write(tmp_path, text)
+    assert main(["run", path, "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert needle in err and path in err
+    assert "\n" not in err and "Traceback" not in err
+
+
+def test_missing_file_and_bad_planner(tmp_path, capsys):
+    assert main(["run", str(tmp_path / "nope.yaml")]) == 2
+    assert "file not found" in capsys.readouterr().err
+    path = _write(tmp_path, BASE)
+    assert main(["run", path, "--planner", "nosuch", "--out", str(tmp_path / "o")]) == 2
+    assert "unknown planner 'nosuch'" in capsys.readouterr().err
+    assert main(["run", path, "--planner", "idm", "--no-safety-filter", "--out", str(tmp_path / "o")]) == 2
+
+
+def test_console_script_runs_a_scenario(tmp_path):
+    path = _write(tmp_path, BASE)
+    out = tmp_path / "run"
+    res = subprocess.run([sys.executable, "-m", "cosim.cli", "run", path, "--planner", "idm", "--out", str(out)],
+                         capture_output=True, text=True, timeout=120)
+    assert res.returncode == 0, res.stderr
+    assert "nuplan_score" in res.stdout
+    for name in ("metrics.json", "timing.json", "log.npz", "expert_log.npz", "report.md"):
+        assert (out / name).exists(), name

@@ -1,0 +1,90 @@
+"""Integration tests with real SUMO (libsumo): the closed loop, reactions, determinism."""
+from __future__ import annotations
+
+import json
+
+import numpy as np
+import pytest
+
+from cosim.metrics import compute_metrics
+from cosim.run import run_scenario
+from cosim.runner import simulate
+from cosim.scenario import load_scenario, parse_scenario
+
+STRAIGHT = dict(
+    name="straight_test", network="straight", duration_s=14.0, step_s=0.1, seed=5, warmup_s=30.0,
+    ego=dict(route="main", start_lane=1, start_pos_m=250.0, speed_mps=12.0),
+    traffic=dict(flows=[dict(route="main", vehs_per_hour=1500, depart_lane="1")],
+                 vehicle_types=[dict(id="calm", car_following=dict(sigma=0.0, speedDev=0.0),
+                                     lane_change=dict(lcSpeedGain=0.0, lcKeepRight=0.0))]),
+)
+
+
+def _follower_speed(log, lane_y_tol=1.0):
+    """Speed (T,) of the nearest vehicle behind the ego in its lane (nan where none)."""
+    rel = log.agents_xy - log.ego_xy[:, None, :]
+    behind = log.agents_valid & (np.abs(rel[..., 1]) < lane_y_tol) & (rel[..., 0] < 0) & (rel[..., 0] > -50)
+    dist = np.where(behind, -rel[..., 0], np.inf)
+    k = np.argmin(dist, axis=1)
+    v = log.agents_v[np.arange(log.n_steps), k]
+    return np.where(np.isfinite(dist.min(axis=1)), v, np.nan)
+
+
+def test_follower_brakes_when_the_ego_brakes():
+    sc = parse_scenario(STRAIGHT)
+    braking = simulate(sc, "tests.planners:BrakeAt", {"t_brake_s": 4.0, "decel_mps2": 3.0})
+    cruising = simulate(sc, "constant_speed", {})
+    t = braking.log.t
+    assert braking.log.ego_v[t > 9.0].max() < 0.5  # the ego really stopped
+    vb, vc = _follower_speed(braking.log), _follower_speed(cruising.log)
+    before = (t > 2.0) & (t < 4.0)
+    after = (t > 7.0) & (t < 9.0)
+    assert np.nanmean(vb[before]) > 9.0
+    assert np.nanmean(vb[after]) < np.nanmean(vb[before]) - 4.0  # the follower reacted to the ego
+    assert np.nanmean(vc[after]) > 9.0  # and does not brake when the ego keeps going
+    m = compute_metrics(braking.log, None)
+    assert not m["any_collision"]
+    assert braking.teleports == 0
+
+
+def test_constant_speed_into_a_braking_lead_collides():
+    d = dict(STRAIGHT, events=[dict(type="hard_brake", decel_mps2=6.0, trigger=dict(at_s=2.0), lead_gap_m=15.0)])
+    out = simulate(parse_scenario(d), "constant_speed", {})
+    m = compute_metrics(out.log, None)
+    assert m["collision"] and m["safety"] < 1.0
+    assert out.teleports == 0  # SUMO saw the overlap but never teleported anyone
+
+
+def test_hard_brake_reaches_the_requested_deceleration():
+    d = dict(STRAIGHT, events=[dict(type="hard_brake", decel_mps2=6.0, trigger=dict(at_s=3.0), lead_gap_m=25.0)])
+    out = simulate(parse_scenario(d), "idm", {})
+    rec = out.events[0]
+    assert rec["phase"] in ("holding", "done")
+    log = out.log
+    uid = list(log.agent_names).index(rec["actor"])
+    v = np.array([log.agents_v[k][log.agents_uid[k] == uid][0] if (log.agents_uid[k] == uid).any() else np.nan
+                  for k in range(log.n_steps)])
+    decel = -np.diff(v) / log.dt
+    assert np.nanmax(decel) == pytest.approx(6.0, abs=0.05)
+
+
+def test_cut_in_ends_in_the_ego_lane_at_the_requested_gap():
+    sc = load_scenario("scenarios/cut_in.yaml", {"duration_s": 12.0})
+    out = simulate(sc, "idm", {})
+    rec = out.events[0]
+    assert rec["phase"] in ("holding", "done"), rec
+    assert rec["gap_in_lane_m"] == pytest.approx(sc.events[0].gap_m, abs=1.0)
+
+
+def test_same_seed_gives_identical_metrics(tmp_path):
+    sc = load_scenario("scenarios/cut_in.yaml", {"duration_s": 8.0})
+    a = run_scenario(sc, "idm", {}, tmp_path / "a", expert_cache=None)
+    b = run_scenario(sc, "idm", {}, tmp_path / "b", expert_cache=None)
+    keep = lambda r: {k: v for k, v in r.items() if k != "versions"}
+    assert json.dumps(keep(a), sort_keys=True) == json.dumps(keep(b), sort_keys=True)
+    assert a["l2_yaw_m"] is not None
+
+
+def test_user_planner_errors_surface():
+    with pytest.raises(RuntimeError, match="planner exploded"):
+        simulate(parse_scenario(STRAIGHT), "tests.planners:Broken", {})
