@@ -59,7 +59,8 @@ def run_scenario(sc: Scenario, planner: str, options: dict, out_dir: Path, gui: 
         if sc.outputs.log:
             expert_log.save(out_dir / "expert_log.npz")
     out: RunOutput = simulate(sc, planner, options, run_dir=out_dir, gui=gui)
-    metrics = compute_metrics(out.log, expert_log)
+    # the expert is its own reference: L2 0 and progress ratio 1, as in the paper's Table 3
+    metrics = compute_metrics(out.log, out.log if planner == EXPERT else expert_log)
     record = {
         "scenario": sc.name, "planner": planner, "planner_options": options, "seed": sc.seed,
         **metrics,

@@ -63,7 +63,7 @@ def _signal_state(c: str) -> str:
 
 
 def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = None,
-             run_dir: Path | None = None, gui: bool = False) -> RunOutput:
+             run_dir: Path | None = None, gui: bool = False, socket: bool = False) -> RunOutput:
     """Run ``sc`` once in closed loop and return its log. No files besides SUMO's own."""
     wall0 = time.perf_counter()
     files = network_files(sc.network)
@@ -81,7 +81,7 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
     replan_every = int(round(sc.planner.replan_s / dt))
     ctx = net_map.context
     with SumoSim(sc, files.net, [files.additional] if files.additional else [], demand, run_dir, gui=gui,
-                 lane_index=ctx.lane_index) as sim:
+                 lane_index=ctx.lane_index, socket=socket) as sim:
         while sim.time < sc.warmup_s - 1e-9:
             sim.step()
         sim.add_ego(edges, sc.ego.start_lane, sc.ego.start_pos_m, sc.ego.speed_mps, external)

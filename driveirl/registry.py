@@ -2,6 +2,8 @@
 from __future__ import annotations
 
 import importlib
+import os
+import sys
 
 from driveirl.api import Planner
 
@@ -26,6 +28,8 @@ def make_planner(name: str, options: dict | None = None) -> Planner:
             planner = DriveIRLPlanner(**options)
         elif ":" in name:
             mod_name, _, cls_name = name.partition(":")
+            if os.getcwd() not in sys.path:  # like `python -m`: the user's own modules in cwd
+                sys.path.append(os.getcwd())
             try:
                 cls = getattr(importlib.import_module(mod_name), cls_name)
             except (ImportError, AttributeError) as err:

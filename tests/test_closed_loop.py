@@ -88,3 +88,12 @@ def test_same_seed_gives_identical_metrics(tmp_path):
 def test_user_planner_errors_surface():
     with pytest.raises(RuntimeError, match="planner exploded"):
         simulate(parse_scenario(STRAIGHT), "tests.planners:Broken", {})
+
+
+def test_socket_traci_matches_libsumo():
+    """The --gui path (socket TraCI) drives the same closed loop as embedded libsumo."""
+    sc = parse_scenario(dict(STRAIGHT, duration_s=6.0))
+    a = simulate(sc, "idm", {})
+    b = simulate(sc, "idm", {}, socket=True)
+    np.testing.assert_allclose(a.log.ego_xy, b.log.ego_xy, atol=1e-9)
+    np.testing.assert_allclose(a.log.agents_xy, b.log.agents_xy, atol=1e-6)

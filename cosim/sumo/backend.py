@@ -95,10 +95,13 @@ class SumoSim:
     """A running simulation. Use as a context manager so SUMO is always closed."""
 
     def __init__(self, sc: Scenario, net_file: Path, additional: list[Path], demand: Path,
-                 run_dir: Path, gui: bool = False, lane_index: dict | None = None, capacity: int = 64):
+                 run_dir: Path, gui: bool = False, lane_index: dict | None = None, capacity: int = 64,
+                 socket: bool = False):
+        """``gui`` runs sumo-gui over socket TraCI; ``socket`` uses socket TraCI with plain
+        sumo (the GUI's code path without a display); otherwise embedded libsumo."""
         self.sc, self.gui, self.capacity = sc, gui, capacity
         self.lane_index = lane_index or {}
-        if gui:
+        if gui or socket:
             import traci as tc
         else:
             import libsumo as tc
