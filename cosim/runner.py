@@ -72,7 +72,8 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
     route = build_route(net_map, edges, sc.ego.start_lane)
     run_dir = Path(run_dir) if run_dir else Path("results/cache/tmp")
     run_dir.mkdir(parents=True, exist_ok=True)
-    demand = write_demand(sc, files.meta, run_dir / "demand.rou.xml", sc.ego.length_m, sc.ego.width_m)
+    demand = write_demand(sc, files.meta, run_dir / "demand.rou.xml", sc.ego.length_m, sc.ego.width_m,
+                          net=net_map.net)
     external = planner_name != EXPERT
     planner = make_planner(planner_name, planner_options if planner_options is not None else sc.planner.options) if external else None
 

@@ -5,7 +5,7 @@ netconvert into a temp dir; the smoke tests run libsumo in-process (one simulati
 """
 from __future__ import annotations
 
-import importlib.util
+import types
 import xml.etree.ElementTree as ET
 from collections import Counter, defaultdict
 from pathlib import Path
@@ -132,9 +132,10 @@ def test_build_failure_raises_with_netconvert_stderr(tmp_path, monkeypatch):
 # ------------------------------------------------------------------------------------------
 def test_strip_sources_match_generator(tmp_path):
     """The committed plain-XML sources are what make_sources.py writes (no hand edits lost)."""
-    spec = importlib.util.spec_from_file_location("strip_make_sources", STRIP / "make_sources.py")
-    mod = importlib.util.module_from_spec(spec)
-    spec.loader.exec_module(mod)
+    script = STRIP / "make_sources.py"
+    mod = types.ModuleType("strip_make_sources")  # exec'd, so no __pycache__ lands in networks/
+    mod.__file__ = str(script)
+    exec(compile(script.read_text(), str(script), "exec"), mod.__dict__)
     for p in mod.write_all(tmp_path):
         assert p.read_text() == (STRIP / p.name).read_text(), f"{p.name} differs from make_sources.py"
 
@@ -239,7 +240,7 @@ def test_left_turn_pockets(net, meta):
             pocket = net.getEdge(f"{d}_{x['name']}_pocket")
             assert pocket.getToNode().getID() == x["junction"]
             assert 50.0 <= pocket.getLength() <= 80.0
-            upstream = list(pocket.getIncoming())
+            upstream = [e for e in pocket.getIncoming() if e.getFunction() == ""]
             assert len(upstream) == 1 and len(_road_lanes(upstream[0])) == 3
             # the pocket (lane 4, median side) branches off the leftmost through lane 3
             feeders = [c.getFromLane().getIndex() for c in upstream[0].getOutgoing()[pocket]
@@ -379,7 +380,7 @@ def test_hotel_driveways(net):
             assert net.getNode(node).getType() == "priority"
         assert _connected(net, net.getNode(f"{h}_in").getIncoming()[0].getID(), f"{h}_entry")
         assert _connected(net, f"{h}_entry", f"{h}_porte") and _connected(net, f"{h}_porte", f"{h}_exit")
-        out = [e.getID() for e in net.getEdge(f"{h}_exit").getOutgoing()]
+        out = [e.getID() for e in net.getEdge(f"{h}_exit").getOutgoing() if e.getFunction() == ""]
         assert len(out) == 1 and out[0].startswith(("nb_", "sb_"))
 
 

@@ -49,7 +49,18 @@ def _attrs(d: dict) -> str:
     return " ".join(f"{k}={quoteattr(str(v))}" for k, v in d.items() if v is not None)
 
 
-def write_demand(sc: Scenario, meta: dict, path: Path, ego_length: float, ego_width: float) -> Path:
+def _walk_ends(net, edges: list[str]) -> tuple[float, float]:
+    """Depart/arrival positions [m] near the junction where a two-edge walk crosses, so that
+    pedestrians appear shortly before the crosswalk instead of walking a whole block first."""
+    a, b = net.getEdge(edges[0]), net.getEdge(edges[-1])
+    shared = {a.getFromNode().getID(), a.getToNode().getID()} & {b.getFromNode().getID(), b.getToNode().getID()}
+    near = 15.0
+    depart = a.getLength() - near if a.getToNode().getID() in shared else near
+    arrive = near if b.getFromNode().getID() in shared else b.getLength() - near
+    return max(0.0, min(depart, a.getLength())), max(0.0, min(arrive, b.getLength()))
+
+
+def write_demand(sc: Scenario, meta: dict, path: Path, ego_length: float, ego_width: float, net=None) -> Path:
     """Route file with the vehicle types, background flows and pedestrian flows of ``sc``."""
     from cosim.sumo.mapping import route_edges
 
@@ -71,8 +82,9 @@ def write_demand(sc: Scenario, meta: dict, path: Path, ego_length: float, ego_wi
     if ped.enabled and ped.persons_per_hour > 0:
         for name, spec in sorted(meta.get("pedestrian_routes", {}).items()):
             edges = spec["edges"] if isinstance(spec, dict) else spec
-            lines.append(f"  <personFlow {_attrs(dict(id=f'ped_{name}', begin=0, end=end, personsPerHour=ped.persons_per_hour))}>")
-            lines.append(f"    <walk edges=\"{' '.join(edges)}\"/>")
+            depart, arrive = _walk_ends(net, edges) if net is not None and len(edges) == 2 else (None, None)
+            lines.append(f"  <personFlow {_attrs(dict(id=name, begin=0, end=end, personsPerHour=ped.persons_per_hour, departPos=depart))}>")
+            lines.append(f"    <walk {_attrs(dict(edges=' '.join(edges), arrivalPos=arrive))}/>")
             lines.append("  </personFlow>")
     lines.append("</routes>")
     path.write_text("\n".join(lines) + "\n")
