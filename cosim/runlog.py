@@ -10,6 +10,8 @@ from pathlib import Path
 
 import numpy as np
 
+LOG_VERSION = 2  # bump when fields change: cached logs of other versions are not reused
+
 # ego_mode values
 MODE_PLANNER = 0  # the planner under test drives
 MODE_EXPERT = 1  # SUMO's expert driver drives (expert runs, takeover recovery)
@@ -37,9 +39,18 @@ class RunLog:
     agents_length: np.ndarray  # (T, N) [m]
     agents_width: np.ndarray  # (T, N) [m]
     agents_valid: np.ndarray  # (T, N) bool
+    agents_a: np.ndarray  # (T, N) [m/s^2] longitudinal acceleration
+    agents_lane: np.ndarray  # (T, N) int32 index into the network's MapContext.lanes, -1 off lane
+    agents_lane_s: np.ndarray  # (T, N) [m] box-centre arc position along that lane
     agent_names: np.ndarray  # (U,) str, SUMO ids
+    signal_route_s: np.ndarray  # (T, S) [m] route arc position of the next stop lines, nan-padded
+    signal_state: np.ndarray  # (T, S) str 'r' | 'y' | 'g', '' padding
+    signal_tls: np.ndarray  # (T, S) str traffic-light ids, '' padding
+    network: str  # network folder name (the map the lane indices refer to)
     route_xy: np.ndarray  # (M, 2) [m] route centerline
     route_s: np.ndarray  # (M,) [m]
+    route_speed_limit: np.ndarray  # (M,) [m/s]
+    route_lane_ids: np.ndarray  # (L,) str lane chain of the route
     plan_xy: np.ndarray  # (T, H, 2) [m] the plan made at this step (nan rows on non-planning steps)
     plan_ms: np.ndarray  # (T,) [ms] planner wall time, nan on non-planning steps
     plan_status: np.ndarray  # (T,) str, '' on non-planning steps
@@ -58,5 +69,9 @@ class RunLog:
             kw = {}
             for f in fields(RunLog):
                 v = z[f.name]
-                kw[f.name] = float(v) if f.name in ("dt", "ego_length", "ego_width") else v
+                if f.name in ("dt", "ego_length", "ego_width"):
+                    v = float(v)
+                elif f.name == "network":
+                    v = str(v)
+                kw[f.name] = v
         return RunLog(**kw)

@@ -26,7 +26,7 @@ import numpy as np
 from cosim.drivable import outside_distance
 from cosim.events import make_events
 from cosim.networks import network_files
-from cosim.runlog import MODE_EXPERT, MODE_PLANNER, RunLog
+from cosim.runlog import LOG_VERSION, MODE_EXPERT, MODE_PLANNER, RunLog
 from cosim.scenario import Scenario
 from cosim.sumo.backend import EGO_ID, SumoSim, write_demand
 from cosim.sumo.convert import front_to_centre
@@ -41,6 +41,7 @@ from cosim.ego import track
 EXPERT = "expert"
 PLAN_LOG_H = 81  # plan samples kept per planning step (8 s at 0.1 s)
 HISTORY_S = 1.0  # [s] of past ego states and agents given to the planner
+MAX_SIGNALS = 4  # stop lines ahead kept per step
 
 
 @dataclass
@@ -120,12 +121,8 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
             for ev in events:
                 ev.update(t, ego)
             status = ""
+            signals = _signals_ahead(sim, route, s_ego, ego.length)
             if external and k % replan_every == 0:
-                signals = []
-                for tls, dist, state in sim.next_signals():
-                    rs = s_ego + ego.length / 2.0 + dist
-                    xy, _ = interpolate_polyline(route.centerline, route.s, np.array(rs))
-                    signals.append(Signal(tls_id=tls, stop_xy=xy, state=_signal_state(state), route_s=float(rs)))
                 inp = PlannerInput(step=k, t=t, ego=ego, agents=sur.agents,
                                    map=dataclasses.replace(ctx, signals=tuple(signals)), route=route,
                                    ego_history=tuple(h[0] for h in hist), agents_history=tuple(h[1] for h in hist))
@@ -137,7 +134,7 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
                 if plan.info:
                     info = {key: v for key, v in plan.info.items()
                             if isinstance(v, (bool, str, int)) or (isinstance(v, float) and math.isfinite(v))}
-            _append(rows, sim, ego, sur.agents, net_map, route, s_ego, plan if status else None,
+            _append(rows, sim, ego, sur.agents, signals, net_map, route, s_ego, plan if status else None,
                     plan_ms[-1] if status else math.nan, status, external)
             if external:
                 a_cmd, steer = track(ego, plan.trajectory)
@@ -145,12 +142,22 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
                 sim.move_ego(ego)
             sim.step()
             teleports += sim.tc.simulation.getStartingTeleportNumber()
-        log = _to_log(rows, dt, ego, route, sim.names)
+        log = _to_log(rows, dt, ego, route, sim.names, sc.network)
     return RunOutput(log=log, end_reason=end_reason, events=[dict(e.record) for e in events],
                      plan_ms=plan_ms, planner_info=info, teleports=teleports, wall_s=time.perf_counter() - wall0)
 
 
-def _append(rows, sim: SumoSim, ego: EgoState, agents, net_map, route, s_ego, plan, ms, status, external):
+def _signals_ahead(sim: SumoSim, route, s_ego: float, ego_length: float) -> list[Signal]:
+    """The next stop lines on the ego's route (SUMO's view from the ego's front bumper)."""
+    out = []
+    for tls, dist, state in sim.next_signals()[:MAX_SIGNALS]:
+        rs = s_ego + ego_length / 2.0 + dist
+        xy, _ = interpolate_polyline(route.centerline, route.s, np.array(rs))
+        out.append(Signal(tls_id=tls, stop_xy=xy, state=_signal_state(state), route_s=float(rs)))
+    return out
+
+
+def _append(rows, sim: SumoSim, ego: EgoState, agents, signals, net_map, route, s_ego, plan, ms, status, external):
     corners = box_corners(np.array([ego.x, ego.y]), np.array(ego.yaw), ego.length, ego.width)
     rows["t"].append(ego.t)
     rows["ego"].append((ego.x, ego.y, ego.yaw, ego.v, ego.a, ego.steering))
@@ -158,8 +165,12 @@ def _append(rows, sim: SumoSim, ego: EgoState, agents, net_map, route, s_ego, pl
     rows["offroad"].append(outside_distance(corners, net_map.seg_a, net_map.seg_b, net_map.seg_half_width))
     rows["limit"].append(float(np.interp(s_ego, route.s, route.speed_limit)))
     rows["uid"].append([sim.uid(i) if v else -1 for i, v in zip(agents.ids, agents.valid)])
-    for key in ("kind", "xy", "yaw", "v", "length", "width", "valid"):
+    for key in ("kind", "xy", "yaw", "v", "a", "length", "width", "valid", "lane", "lane_s"):
         rows["a_" + key].append(getattr(agents, key))
+    pad = MAX_SIGNALS - len(signals)
+    rows["sig_s"].append([g.route_s for g in signals] + [math.nan] * pad)
+    rows["sig_state"].append([g.state for g in signals] + [""] * pad)
+    rows["sig_tls"].append([g.tls_id for g in signals] + [""] * pad)
     if plan is not None:
         tr = plan.trajectory
         tq = tr.t[0] + 0.1 * np.arange(PLAN_LOG_H)
@@ -171,7 +182,7 @@ def _append(rows, sim: SumoSim, ego: EgoState, agents, net_map, route, s_ego, pl
     rows["plan_status"].append(status)
 
 
-def _to_log(rows, dt, ego: EgoState, route, names) -> RunLog:
+def _to_log(rows, dt, ego: EgoState, route, names, network: str) -> RunLog:
     e = np.asarray(rows["ego"], float).reshape(-1, 6)
     return RunLog(
         dt=dt, t=np.asarray(rows["t"], float), ego_xy=e[:, :2], ego_yaw=e[:, 2], ego_v=e[:, 3],
@@ -181,8 +192,13 @@ def _to_log(rows, dt, ego: EgoState, route, names) -> RunLog:
         agents_kind=np.asarray(rows["a_kind"], np.int8), agents_xy=np.asarray(rows["a_xy"], float),
         agents_yaw=np.asarray(rows["a_yaw"], float), agents_v=np.asarray(rows["a_v"], float),
         agents_length=np.asarray(rows["a_length"], float), agents_width=np.asarray(rows["a_width"], float),
-        agents_valid=np.asarray(rows["a_valid"], bool), agent_names=np.asarray(names, dtype=str),
-        route_xy=route.centerline, route_s=route.s, plan_xy=np.asarray(rows["plan_xy"], float),
+        agents_valid=np.asarray(rows["a_valid"], bool), agents_a=np.asarray(rows["a_a"], float),
+        agents_lane=np.asarray(rows["a_lane"], np.int32), agents_lane_s=np.asarray(rows["a_lane_s"], float),
+        agent_names=np.asarray(names, dtype=str), signal_route_s=np.asarray(rows["sig_s"], float).reshape(-1, MAX_SIGNALS),
+        signal_state=np.asarray(rows["sig_state"], dtype="<U1").reshape(-1, MAX_SIGNALS),
+        signal_tls=np.asarray(rows["sig_tls"], dtype=str).reshape(-1, MAX_SIGNALS), network=network,
+        route_xy=route.centerline, route_s=route.s, route_speed_limit=route.speed_limit,
+        route_lane_ids=np.asarray(route.lane_ids, dtype=str), plan_xy=np.asarray(rows["plan_xy"], float),
         plan_ms=np.asarray(rows["plan_ms"], float), plan_status=np.asarray(rows["plan_status"], dtype=str),
     )
 
@@ -194,6 +210,7 @@ def expert_cache_key(sc: Scenario) -> str:
 
     d = sc.model_dump(mode="json", exclude={"planner", "outputs"})
     d["_expert_vtype"] = EXPERT_VTYPE
+    d["_log_version"] = LOG_VERSION
     d["_sumo"] = getattr(sumolib, "__version__", "")
     d["_net"] = hashlib.sha256(network_files(sc.network).net.read_bytes()).hexdigest()
     return hashlib.sha256(json.dumps(d, sort_keys=True).encode()).hexdigest()[:20]
