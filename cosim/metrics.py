@@ -1,4 +1,4 @@
-"""Per-run metrics: pure, vectorised functions of a :class:`~cosim.runlog.RunLog` (no SUMO).
+"""Per-run metrics: pure, vectorised functions of a :class:`~driveirl.runlog.RunLog` (no SUMO).
 
 Conventions: SI units, yaw [rad] counter-clockwise from +x, positions at box centres. "Ego
 frame" = origin at the ego box centre, +x along the ego yaw, +y to its left. Every check that
@@ -75,7 +75,7 @@ from typing import NamedTuple
 import numpy as np
 from scipy.signal import savgol_filter
 
-from cosim.runlog import MODE_PLANNER, RunLog
+from driveirl.runlog import MODE_PLANNER, RunLog
 from driveirl.geometry import box_corners, boxes_overlap, interpolate_polyline, project_to_polyline, wrap_angle
 
 # ---- thresholds ---------------------------------------------------------------------------

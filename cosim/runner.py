@@ -26,7 +26,7 @@ import numpy as np
 from cosim.drivable import outside_distance
 from cosim.events import make_events
 from cosim.networks import network_files
-from cosim.runlog import LOG_VERSION, MODE_EXPERT, MODE_PLANNER, RunLog
+from driveirl.runlog import LOG_VERSION, MODE_EXPERT, MODE_PLANNER, RunLog
 from cosim.scenario import Scenario
 from cosim.sumo.backend import EGO_ID, SumoSim, write_demand
 from cosim.sumo.convert import front_to_centre

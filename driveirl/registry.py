@@ -7,7 +7,12 @@ import sys
 
 from driveirl.api import Planner
 
-BUILTIN = ("driveirl", "idm", "constant_speed")
+BUILTIN = ("driveirl", "idm", "idm_ngsim", "constant_speed")
+
+# IDM calibrated on the NGSIM I-80 pairs (reference/NOTES.md, "Car-following on real human
+# data": pooled calibration, held-out spacing RMSE 3.18 m); the options given override these.
+IDM_NGSIM = dict(target_speed_mps=35.0, headway_s=1.2, accel_mps2=1.30, decel_mps2=1.5,
+                 min_gap_m=2.38, delta=4.0)
 
 
 class PlannerLoadError(ValueError):
@@ -20,6 +25,10 @@ def make_planner(name: str, options: dict | None = None) -> Planner:
         if name == "idm":
             from driveirl.baselines import IDMPlanner
             planner = IDMPlanner(**options)
+        elif name == "idm_ngsim":
+            from driveirl.baselines import IDMPlanner
+            planner = IDMPlanner(**{**IDM_NGSIM, **options})
+            planner.name = "idm_ngsim"
         elif name == "constant_speed":
             from driveirl.baselines import ConstantSpeedPlanner
             planner = ConstantSpeedPlanner(**options)

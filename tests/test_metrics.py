@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 from cosim import metrics as M
-from cosim.runlog import MODE_PLANNER, RunLog
+from driveirl.runlog import MODE_PLANNER, RunLog
 from driveirl.geometry import wrap_angle
 
 DT = 0.1

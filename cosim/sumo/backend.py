@@ -6,6 +6,7 @@ the planner frame (box centre, yaw CCW from +x), see ``convert``.
 """
 from __future__ import annotations
 
+import json
 import math
 import os
 import shutil
@@ -25,11 +26,18 @@ LANECHANGE_DURATION_S = 2.0  # [s] continuous lane changes (vehicles straddle la
 
 # The human-like expert driver type (EIDM). Sensible defaults for an urban boulevard; the
 # training issue fits its car-following parameters to the NGSIM pairs.
-EXPERT_VTYPE = dict(
+EXPERT_VTYPE_DEFAULTS = dict(
     carFollowModel="EIDM", accel="1.6", decel="2.5", emergencyDecel="8.0", tau="1.2",
     minGap="2.4", sigma="0.0", speedFactor="1.0", speedDev="0.0", actionStepLength="0.1",
     lcStrategic="1.0", lcSpeedGain="0.0", lcKeepRight="0.0", color="0,0,255",
 )
+# The car-following attributes fitted to the NGSIM I-80 training pairs by `cosim calibrate-expert`
+# (cosim/calibration.py) live in cosim/expert_params.json ("vtype"); when that file is present
+# they replace the defaults above, every other attribute stays as it is.
+EXPERT_PARAMS_FILE = Path(__file__).resolve().parents[1] / "expert_params.json"
+EXPERT_VTYPE = dict(EXPERT_VTYPE_DEFAULTS)
+if EXPERT_PARAMS_FILE.exists():
+    EXPERT_VTYPE.update({k: str(v) for k, v in json.loads(EXPERT_PARAMS_FILE.read_text())["vtype"].items()})
 
 
 def sumo_binary(gui: bool) -> str:

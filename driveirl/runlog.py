@@ -1,4 +1,5 @@
-"""The per-step record of one closed-loop run: what metrics and reports are computed from.
+"""The per-step record of one closed-loop drive: what metrics, reports and demonstrations are
+computed from. Pure numpy (no SUMO), so the planner library can read what the harness wrote.
 
 One row per simulation step (``dt``), arrays padded over agents with a validity mask. Stored as
 one compressed ``log.npz``; ``RunLog.load`` reads it back exactly.

@@ -1,0 +1,32 @@
+"""``driveirl`` command line. Subcommands: bench (others are added by their modules' owners)."""
+from __future__ import annotations
+
+import argparse
+import sys
+
+
+def build_parser() -> argparse.ArgumentParser:
+    ap = argparse.ArgumentParser(prog="driveirl", description="DriveIRL planner tools")
+    sub = ap.add_subparsers(dest="command", required=True)
+    b = sub.add_parser("bench", help="latency of one planning step on a synthetic scene")
+    b.add_argument("--proposals", type=int, default=150, help="number of proposals (default 150)")
+    b.add_argument("--agents", type=int, default=40, help="road users in the scene (default 40)")
+    b.add_argument("--iters", type=int, default=200, help="timed plan() calls (default 200)")
+    b.add_argument("--warmup", type=int, default=20, help="untimed warm-up calls (default 20)")
+    b.add_argument("--threads", type=int, default=1, help="torch threads (default 1)")
+    b.add_argument("--seed", type=int, default=0, help="scene seed (default 0)")
+    b.add_argument("--no-safety-filter", action="store_true", help="skip the safety filter")
+    return ap
+
+
+def main(argv: list[str] | None = None) -> int:
+    args = build_parser().parse_args(argv)
+    if args.command == "bench":
+        from driveirl.bench import main as bench_main
+
+        return bench_main(args)
+    return 2
+
+
+if __name__ == "__main__":
+    sys.exit(main())

@@ -1,0 +1,175 @@
+import json
+import subprocess
+import sys
+import warnings
+
+import numpy as np
+import pytest
+
+from driveirl.api import AgentKind, Agents, EgoState, Lane, MapContext, Planner, PlannerInput, PlanStatus, Route
+from driveirl.bench import bench_config, run_bench, synthetic_scene
+from driveirl.geometry import arc_length, resample
+from driveirl.planner import DriveIRLPlanner
+from driveirl.proposals import ProposalSet
+
+STAGES = {"generate", "predict", "filter", "features", "score", "total"}
+
+
+def scene(agents_rows=(), ego_v=10.0, ego_y=0.0):
+    c = resample(np.array([[0.0, 0.0], [300.0, 0.0]]), 1.0)
+    lane = Lane("L", c, 3.5, 15.6)
+    m = MapContext(lanes=(lane,), lane_index={"L": 0})
+    r = Route(("L",), c, arc_length(c), np.full(len(c), 15.6))
+    n = len(agents_rows)
+    rows = list(zip(*agents_rows)) if n else [()] * 3
+    ag = Agents(ids=tuple(f"a{i}" for i in range(n)), kind=np.zeros(n, np.int8),
+                xy=np.stack([rows[0], rows[1]], 1).astype(float) if n else np.zeros((0, 2)),
+                yaw=np.zeros(n), v=np.array(rows[2], float) if n else np.zeros(0), a=np.zeros(n),
+                length=np.full(n, 4.5), width=np.full(n, 1.9),
+                lane=np.where(np.abs(np.array(rows[1] if n else [], float)) < 1.0, 0, -1).astype(np.int32),
+                lane_s=np.array(rows[0], float) if n else np.zeros(0), valid=np.ones(n, bool))
+    e = EgoState(t=5.0, x=50.0, y=ego_y, yaw=0.0, v=ego_v, a=0.0, steering=0.0)
+    hist = tuple(EgoState(t=5.0 - 0.1 * k, x=50.0 - ego_v * 0.1 * k, y=ego_y, yaw=0.0, v=ego_v,
+                          a=0.0, steering=0.0) for k in range(10, 0, -1))
+    return PlannerInput(step=50, t=5.0, ego=e, agents=ag, map=m, route=r, ego_history=hist), m, r
+
+
+def fastest(features, proposals: ProposalSet):
+    """Stand-in scorer: prefers the highest commanded acceleration."""
+    return proposals.accel.copy()
+
+
+def test_protocol_and_stand_in_scorer_picks_best_safe():
+    inp, m, r = scene([(75.0, 0.0, 0.0)])  # a stopped car 25 m ahead
+    pl = DriveIRLPlanner(scorer=fastest)
+    assert isinstance(pl, Planner) and pl.name == "driveirl"
+    pl.reset(m, r)
+    res = pl.plan(inp)
+    assert res.status == PlanStatus.NOMINAL
+    P = res.proposals_xy.shape[0]
+    assert res.safe_mask.shape == (P,) and res.scores.shape == (P,)
+    assert np.all(np.isneginf(res.scores[~res.safe_mask]))
+    assert np.all(np.isfinite(res.scores[res.safe_mask]))
+    assert 0 < res.safe_mask.sum() < P  # the fast ones are filtered out
+    assert res.chosen == int(np.argmax(res.scores))
+    assert res.safe_mask[res.chosen]
+    assert STAGES <= set(res.timing_ms)
+    assert res.info["untrained"] is False
+    tr = res.trajectory
+    assert tr.t[0] == pytest.approx(5.0) and tr.dt == pytest.approx(0.1)
+    assert tr.x[0] == pytest.approx(50.0) and len(tr.x) == 81
+    # the chosen trajectory stops behind the car
+    assert tr.x[-1] < 75.0 - 2.25 - 2.4
+
+
+def test_safety_filter_off_makes_all_eligible():
+    inp, m, r = scene([(75.0, 0.0, 0.0)])
+    pl = DriveIRLPlanner(scorer=fastest, safety_filter=False)
+    pl.reset(m, r)
+    res = pl.plan(inp)
+    assert res.safe_mask.all() and np.all(np.isfinite(res.scores))
+    assert res.info["chosen_accel"] == 1.5
+
+
+def test_fallback_when_nothing_is_safe():
+    inp, m, r = scene([(50.0 + 2.4 + 1.0 + 2.25, 0.0, 0.0)], ego_v=0.0)  # 1 m in front
+    pl = DriveIRLPlanner(scorer=fastest)
+    pl.reset(m, r)
+    res = pl.plan(inp)
+    assert res.status == PlanStatus.SAFETY_FALLBACK
+    assert not res.safe_mask.any() and np.all(np.isneginf(res.scores))
+    assert res.info["chosen_accel"] == -5.0
+    assert np.all(res.trajectory.v == 0.0)
+
+
+def test_no_route_gives_emergency_stop():
+    inp, m, _ = scene()
+    bad = Route((), np.zeros((1, 2)), np.zeros(1), np.full(1, 15.6))
+    inp = PlannerInput(step=0, t=0.0, ego=inp.ego, agents=inp.agents, map=m, route=bad)
+    res = DriveIRLPlanner(scorer=fastest).plan(inp)
+    assert res.status == PlanStatus.NO_SAFE_PROPOSAL
+    assert res.trajectory.v[-1] == 0.0
+
+
+def test_untrained_default_model_warns_and_is_deterministic():
+    from driveirl.model import default_checkpoint_path
+
+    inp, m, r = scene([(80.0, 0.0, 8.0), (30.0, 3.5, 10.0)], ego_y=0.5)
+    if default_checkpoint_path() is None:
+        with pytest.warns(UserWarning, match="UNTRAINED"):
+            pl = DriveIRLPlanner()
+    else:
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            pl = DriveIRLPlanner()
+    pl.reset(m, r)
+    a = pl.plan(inp)
+    with warnings.catch_warnings():
+        warnings.simplefilter("ignore")
+        pl2 = DriveIRLPlanner()
+    pl2.reset(m, r)
+    b = pl2.plan(inp)
+    assert a.info["untrained"] == pl.untrained
+    assert np.array_equal(a.scores, b.scores) and a.chosen == b.chosen
+    assert np.all(np.isfinite(a.scores[a.safe_mask]))
+    assert a.safe_mask[a.chosen]
+
+
+def test_planner_imports_no_simulator():
+    code = ("import sys, driveirl.planner, driveirl.bench, driveirl.cli, driveirl.safety, "
+            "driveirl.prediction, driveirl.generation, driveirl.ahead\n"
+            "bad = [m for m in sys.modules if m.split('.')[0] in "
+            "('traci', 'libsumo', 'sumolib', 'cosim')]\n"
+            "assert not bad, bad\n")
+    subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_bench_runs_and_reports():
+    out = run_bench(n_proposals=60, n_agents=10, iters=3, warmup=1)
+    for k in ("p50_ms", "p99_ms", "mean_ms", "n_proposals", "n_agents", "stages_p50_ms"):
+        assert k in out
+    assert out["n_proposals"] == 60 and out["n_agents"] == 10
+    assert STAGES <= set(out["stages_p50_ms"])
+    json.dumps(out)
+    assert bench_config(150).accelerations[0] == -5.0 and len(bench_config(150).radii) == 5
+
+
+def test_cli_bench(capsys):
+    from driveirl.cli import main
+
+    assert main(["bench", "--proposals", "20", "--agents", "5", "--iters", "2", "--warmup", "1"]) == 0
+    out = json.loads(capsys.readouterr().out)
+    assert out["n_agents"] == 5 and out["n_proposals"] == 20
+
+
+def test_synthetic_scene_has_no_overlaps():
+    inp, m, r = synthetic_scene(40, 0)
+    veh = inp.agents.kind == AgentKind.VEHICLE
+    assert (inp.agents.kind == AgentKind.PEDESTRIAN).sum() == 5
+    for lane in range(3):
+        xs = np.sort(inp.agents.xy[veh & (inp.agents.lane == lane), 0])
+        assert np.all(np.diff(xs) > 8.0)
+
+
+def test_closed_loop_follows_curved_route():
+    a = np.linspace(0, np.pi / 2, 120)
+    c = np.concatenate([[[0.0, 0.0]], np.stack([40 + 50 * np.sin(a), 50 * (1 - np.cos(a))], 1),
+                        [[90.0, 250.0]]])
+    c = resample(c, 1.0)
+    lane = Lane("L", c, 3.5, 12.0)
+    m = MapContext(lanes=(lane,), lane_index={"L": 0})
+    r = Route(("L",), c, arc_length(c), np.full(len(c), 12.0))
+    pl = DriveIRLPlanner(scorer=fastest)
+    pl.reset(m, r)
+    e = EgoState(t=0.0, x=10.0, y=1.0, yaw=0.1, v=8.0, a=0.0, steering=0.0)
+    empty = Agents.empty(4)
+    from driveirl.geometry import project_to_polyline
+
+    for step in range(30):
+        res = pl.plan(PlannerInput(step=step, t=e.t, ego=e, agents=empty, map=m, route=r))
+        assert res.status == PlanStatus.NOMINAL and res.safe_mask.all()
+        tr = res.trajectory
+        e = EgoState(t=float(tr.t[5]), x=float(tr.x[5]), y=float(tr.y[5]), yaw=float(tr.yaw[5]),
+                     v=float(tr.v[5]), a=float(tr.a[5]), steering=0.0)
+    _, lat, _ = project_to_polyline(np.array([e.x, e.y]), c)
+    assert abs(float(lat)) < 0.2 and e.v == pytest.approx(12.0) and e.y > 10.0

@@ -1,0 +1,136 @@
+import numpy as np
+import pytest
+
+from driveirl.api import AgentKind, Agents, EgoState, Lane, MapContext
+from driveirl.geometry import arc_length, project_to_polyline, resample
+from driveirl.prediction import LanePathCache, PredictionConfig, predict
+
+T = np.arange(81) * 0.1
+
+
+def make_map():
+    """Lane A: straight 0..100 m along +x at y = 0, successor B turns left (R = 20 m) and
+    continues north; lane C: parallel to A at y = 3.5, no successor."""
+    a = resample(np.array([[0.0, 0.0], [100.0, 0.0]]), 1.0)
+    ang = np.linspace(0, np.pi / 2, 60)
+    b = np.concatenate([np.stack([100 + 20 * np.sin(ang), 20 * (1 - np.cos(ang))], 1),
+                        [[120.0, 120.0]]])
+    b = resample(b, 1.0)
+    c = resample(np.array([[0.0, 3.5], [100.0, 3.5]]), 1.0)
+    lanes = (Lane("A", a, 3.5, 15.0, successors=("B",)), Lane("B", b, 3.5, 15.0),
+             Lane("C", c, 3.5, 15.0))
+    return MapContext(lanes=lanes, lane_index={"A": 0, "B": 1, "C": 2})
+
+
+def agents(rows):
+    """rows: (kind, x, y, yaw, v, lane, lane_s, length)"""
+    n = len(rows)
+    r = list(zip(*rows))
+    return Agents(ids=tuple(f"a{i}" for i in range(n)), kind=np.array(r[0], np.int8),
+                  xy=np.stack([r[1], r[2]], 1).astype(float), yaw=np.array(r[3], float),
+                  v=np.array(r[4], float), a=np.zeros(n), length=np.array(r[7], float),
+                  width=np.full(n, 1.8), lane=np.array(r[5], np.int32),
+                  lane_s=np.array(r[6], float), valid=np.ones(n, bool))
+
+
+V, P, C = AgentKind.VEHICLE, AgentKind.PEDESTRIAN, AgentKind.CYCLIST
+
+
+def test_pedestrian_cyclist_and_off_lane_vehicle_constant_velocity():
+    m = make_map()
+    ag = agents([(P, 5.0, -5.0, np.pi / 2, 1.2, -1, 0.0, 0.5),
+                 (C, 0.0, 10.0, 0.3, 4.0, 0, 0.0, 1.8),  # a cyclist on a lane: still CV
+                 (V, 50.0, 20.0, np.pi, 6.0, -1, 0.0, 4.5)])
+    pr = predict(ag, m, T)
+    for i in range(3):
+        d = np.array([np.cos(ag.yaw[i]), np.sin(ag.yaw[i])])
+        np.testing.assert_allclose(pr.xy[i], ag.xy[i] + ag.v[i] * T[:, None] * d, atol=1e-12)
+        np.testing.assert_allclose(pr.yaw[i], ag.yaw[i])
+        np.testing.assert_allclose(pr.v[i], ag.v[i])
+    assert pr.valid.all() and pr.xy.shape == (3, 81, 2)
+
+
+def test_free_vehicle_follows_lane_with_conservative_accel():
+    m = make_map()
+    ag = agents([(V, 10.0, 0.0, 0.0, 8.0, 0, 10.0, 4.5)])
+    pr = predict(ag, m, T)
+    np.testing.assert_allclose(pr.xy[0, :, 1], 0.0, atol=1e-9)
+    v = pr.v[0]
+    assert np.all(np.diff(v) >= -1e-9) and np.all(np.diff(v) <= 0.5 * 0.1 + 1e-9)
+    assert v[-1] > 8.0 and v[-1] <= 8.0 + 0.5 * 8.0 + 1e-9
+
+
+def test_stopped_vehicle_never_speeds_up():
+    m = make_map()
+    ag = agents([(V, 30.0, 0.0, 0.0, 0.3, 0, 30.0, 4.5), (V, 60.0, 3.5, 0.0, 0.0, 2, 60.0, 4.5)])
+    pr = predict(ag, m, T)
+    assert np.all(np.diff(pr.v, axis=1) <= 1e-12)
+    assert pr.v.max() <= 0.3 + 1e-12
+
+
+def test_follower_brakes_behind_stopped_leader():
+    m = make_map()
+    ag = agents([(V, 40.0, 0.0, 0.0, 0.0, 0, 40.0, 4.5),  # stopped leader
+                 (V, 10.0, 0.0, 0.0, 12.0, 0, 10.0, 4.5)])  # follower, 30 m behind, 12 m/s
+    pr = predict(ag, m, T)
+    gap = pr.xy[0, :, 0] - pr.xy[1, :, 0] - 4.5
+    assert gap.min() > 0.5  # no collision
+    assert pr.v[1, -1] < 1.0  # it has (nearly) stopped
+    np.testing.assert_allclose(pr.xy[0, :, 0], 40.0)
+
+
+def test_leader_on_successor_lane_counts():
+    m = make_map()
+    # leader stopped 5 m into lane B, follower on A 20 m before A's end
+    b = m.lanes[1].centerline
+    sb = arc_length(b)
+    lead_xy = np.array([np.interp(5.0, sb, b[:, 0]), np.interp(5.0, sb, b[:, 1])])
+    ag = agents([(V, lead_xy[0], lead_xy[1], 0.25, 0.0, 1, 5.0, 4.5),
+                 (V, 80.0, 0.0, 0.0, 10.0, 0, 80.0, 4.5)])
+    pr = predict(ag, m, T)
+    assert pr.v[1, -1] < 1.0  # braked for the leader beyond the lane end
+
+
+def test_vehicle_continues_onto_successor():
+    m = make_map()
+    ag = agents([(V, 95.0, 0.0, 0.0, 10.0, 0, 95.0, 4.5)])
+    pr = predict(ag, m, T)
+    b = m.lanes[1].centerline
+    _, lat, _ = project_to_polyline(pr.xy[0, 20:], b)  # after 2 s it is on B
+    assert np.max(np.abs(lat)) < 0.05
+    assert pr.xy[0, -1, 1] > 20.0  # it turned north
+    assert abs(pr.yaw[0, -1] - np.pi / 2) < 0.05
+
+
+def test_lateral_offset_blends_out():
+    m = make_map()
+    ag = agents([(V, 10.0, 0.8, 0.1, 8.0, 0, 10.0, 4.5)])
+    pr = predict(ag, m, T)
+    np.testing.assert_allclose(pr.xy[0, 0], [10.0, 0.8], atol=1e-9)
+    assert pr.yaw[0, 0] == pytest.approx(0.1)
+    cfg = PredictionConfig()
+    after = T >= cfg.offset_blend_s
+    np.testing.assert_allclose(pr.xy[0, after, 1], 0.0, atol=1e-9)
+
+
+def test_ego_is_a_leader_for_vehicles_behind_it():
+    m = make_map()
+    ag = agents([(V, 10.0, 0.0, 0.0, 14.0, 0, 10.0, 4.5)])
+    ego = EgoState(t=0, x=30.0, y=0.0, yaw=0.0, v=0.0, a=0.0, steering=0.0, length=4.8)
+    pr = predict(ag, m, T, ego=ego)
+    gap = 30.0 - pr.xy[0, :, 0] - 0.5 * (4.5 + 4.8)
+    assert gap.min() > 0.5 and pr.v[0, -1] < 1.0
+    pr_no = predict(ag, m, T, PredictionConfig(ego_as_leader=False), ego=ego)
+    assert pr_no.v[0, -1] > 14.0
+
+
+def test_invalid_slots_and_cache():
+    m = make_map()
+    ag = agents([(V, 10.0, 0.0, 0.0, 8.0, 0, 10.0, 4.5), (V, 20.0, 3.5, 0.0, 8.0, 2, 20.0, 4.5)])
+    ag = Agents(**{**ag.__dict__, "valid": np.array([True, False])})
+    cache = LanePathCache()
+    a = predict(ag, m, T, cache=cache)
+    b = predict(ag, m, T, cache=cache)
+    assert list(a.valid) == [True, False]
+    assert np.array_equal(a.xy, b.xy)
+    assert np.all(np.isfinite(a.xy))
