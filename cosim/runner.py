@@ -152,8 +152,9 @@ def _signals_ahead(sim: SumoSim, route, s_ego: float, ego_length: float) -> list
     out = []
     for tls, dist, state in sim.next_signals()[:MAX_SIGNALS]:
         rs = s_ego + ego_length / 2.0 + dist
-        xy, _ = interpolate_polyline(route.centerline, route.s, np.array(rs))
-        out.append(Signal(tls_id=tls, stop_xy=xy, state=_signal_state(state), route_s=float(rs)))
+        xy, yaw = interpolate_polyline(route.centerline, route.s, np.array(rs))
+        out.append(Signal(tls_id=tls, stop_xy=xy, state=_signal_state(state), route_s=float(rs),
+                          yaw=float(yaw)))
     return out
 
 

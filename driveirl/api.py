@@ -97,6 +97,7 @@ class Signal:
     stop_xy: np.ndarray  # (2,) [m] centre of the stop line
     state: str  # 'r' (also red-yellow and stop-then-go), 'y' or 'g' (also signal off)
     route_s: float = float("nan")  # [m] arc position on the ego route, nan when not on it
+    yaw: float = float("nan")  # [rad] direction of travel across the stop line
 
 
 @dataclass(frozen=True)

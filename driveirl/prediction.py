@@ -46,6 +46,9 @@ class PredictionConfig:
     idm_dt: float = 0.2  # [s] internal IDM integration step (results interpolated onto t)
     ego_as_leader: bool = True  # the ego (constant speed) leads vehicles behind it on their path
     ego_leader_lateral: float = 1.5  # [m] |lateral| of the ego from a path to count as on it
+    stop_lines: bool = True  # red (and stoppable yellow) stop lines ahead become stopped boxes
+    stop_line_decel: float = 3.0  # [m/s^2] a yellow is stopped for when this suffices
+    stop_line_box: tuple[float, float] = (1.0, 3.2)  # [m] length, width of a stop-line box
 
 
 @dataclass(frozen=True)
@@ -118,8 +121,16 @@ def predict(
     ego: EgoState | None = None,
     cache: LanePathCache | None = None,
 ) -> PredictedAgents:
-    """Forecast every agent slot on the relative time grid t (T,) [s], t[0] = 0."""
+    """Forecast every agent slot on the relative time grid t (T,) [s], t[0] = 0.
+
+    With ``cfg.stop_lines`` the stop lines of red signals ahead (and of yellow ones the ego
+    can still stop for at ``cfg.stop_line_decel``) are appended as stationary boxes just past
+    the line, so the safety filter and the TTC / ACCInfo features treat a red light like a
+    stopped vehicle: the planner stops for it with the same 1.5 m margin.
+    """
     t = np.asarray(t, dtype=float)
+    if cfg.stop_lines and map.signals:
+        agents = with_stop_lines(agents, map, ego, cfg)
     N, T = agents.capacity, len(t)
     valid = np.asarray(agents.valid, bool)
     xy0 = np.asarray(agents.xy, float)
@@ -149,6 +160,37 @@ def predict(
         kind=np.asarray(agents.kind, np.int8),
         valid=valid,
     )
+
+
+def with_stop_lines(agents: Agents, map: MapContext, ego: EgoState | None,
+                    cfg: PredictionConfig = PredictionConfig()) -> Agents:
+    """``agents`` plus one stationary box per stop line the ego must stop at (see predict)."""
+    rows = []
+    length, width = cfg.stop_line_box
+    for sig in map.signals:
+        if sig.state not in ("r", "y") or not np.isfinite(sig.yaw):
+            continue
+        c = np.asarray(sig.stop_xy, float) + 0.5 * length * np.array([np.cos(sig.yaw), np.sin(sig.yaw)])
+        if ego is not None:
+            h = np.array([np.cos(ego.yaw), np.sin(ego.yaw)])
+            gap = float((np.asarray(sig.stop_xy, float) - np.array([ego.x, ego.y])) @ h) - ego.length / 2.0
+            if gap < -0.5:
+                continue  # already past the line
+            if sig.state == "y" and gap < ego.v ** 2 / (2.0 * cfg.stop_line_decel):
+                continue  # too late to stop for yellow: go
+        rows.append((c, sig.yaw))
+    if not rows:
+        return agents
+    m = len(rows)
+    cat = lambda a, b: np.concatenate([np.asarray(a), np.asarray(b, dtype=np.asarray(a).dtype)])
+    return Agents(
+        ids=tuple(agents.ids) + tuple(f"stop_line_{i}" for i in range(m)),
+        kind=cat(agents.kind, [AgentKind.VEHICLE] * m),
+        xy=np.concatenate([np.asarray(agents.xy, float).reshape(-1, 2), np.array([r[0] for r in rows])]),
+        yaw=cat(agents.yaw, [r[1] for r in rows]), v=cat(agents.v, np.zeros(m)), a=cat(agents.a, np.zeros(m)),
+        length=cat(agents.length, np.full(m, length)), width=cat(agents.width, np.full(m, width)),
+        lane=cat(agents.lane, np.full(m, -1)), lane_s=cat(agents.lane_s, np.zeros(m)),
+        valid=cat(agents.valid, np.ones(m, bool)))
 
 
 def _predict_lane_vehicles(agents, map, t, cfg, ego, cache, idx, xy, yaw, v):

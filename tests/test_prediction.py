@@ -134,3 +134,25 @@ def test_invalid_slots_and_cache():
     assert list(a.valid) == [True, False]
     assert np.array_equal(a.xy, b.xy)
     assert np.all(np.isfinite(a.xy))
+
+
+def test_red_stop_line_becomes_a_stationary_box():
+    from driveirl.api import Agents, EgoState, MapContext, Signal
+    from driveirl.prediction import PredictionConfig, predict
+
+    ego = EgoState(t=0.0, x=0.0, y=0.0, yaw=0.0, v=10.0, a=0.0, steering=0.0)
+    tgrid = np.arange(0, 8.01, 0.1)
+
+    def run(state, x_line):
+        sig = Signal(tls_id="j", stop_xy=np.array([x_line, 0.0]), state=state, route_s=x_line, yaw=0.0)
+        return predict(Agents.empty(0), MapContext(lanes=(), signals=(sig,)), tgrid, PredictionConfig(), ego=ego)
+
+    red = run("r", 30.0)
+    assert red.valid.sum() == 1
+    np.testing.assert_allclose(red.xy[0, :, 0], 30.5)  # box just past the line, never moving
+    np.testing.assert_allclose(red.v[0], 0.0)
+    assert run("g", 30.0).valid.sum() == 0
+    # yellow: stopped for only when 3 m/s^2 suffices (10^2 / 6 = 16.7 m from the front bumper)
+    assert run("y", 30.0).valid.sum() == 1
+    assert run("y", 2.4 + 10.0).valid.sum() == 0
+    assert run("r", -5.0).valid.sum() == 0  # already past it
