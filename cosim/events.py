@@ -42,6 +42,18 @@ class _Event:
         self.record[f"t_{phase}_s"] = round(t, 3)
         self.record.update({k: (round(v, 3) if isinstance(v, float) else v) for k, v in extra.items()})
 
+    def update(self, t: float, ego: EgoState) -> None:
+        """Advance the event by one step at time t [s] after ego entry."""
+        if self.phase in ("done", "failed"):
+            return
+        if self.phase != "waiting" and not self._alive():
+            self._set_phase("failed", t, reason="actor left the simulation")
+            return
+        self._step(t, ego)
+
+    def _step(self, t: float, ego: EgoState) -> None:
+        raise NotImplementedError
+
     def _alive(self) -> bool:
         return self.actor in self.tc.vehicle.getIDList()
 
@@ -79,13 +91,8 @@ class _Event:
 class CutInEvent(_Event):
     spec: CutIn
 
-    def update(self, t: float, ego: EgoState) -> None:
+    def _step(self, t: float, ego: EgoState) -> None:
         sp, tc = self.spec, self.tc
-        if self.phase in ("done", "failed"):
-            return
-        if self.phase != "waiting" and not self._alive():
-            self._set_phase("failed", t, reason="actor left the simulation")
-            return
         v_target = max(0.0, ego.v + sp.rel_speed_mps)
         arrival_gap = sp.gap_m - sp.rel_speed_mps * sp.lateral_duration_s  # gap when the change starts
         if self.phase == "waiting" and t >= sp.start_s:
@@ -121,13 +128,8 @@ class CutInEvent(_Event):
 class HardBrakeEvent(_Event):
     spec: HardBrake
 
-    def update(self, t: float, ego: EgoState) -> None:
+    def _step(self, t: float, ego: EgoState) -> None:
         sp, tc = self.spec, self.tc
-        if self.phase in ("done", "failed"):
-            return
-        if self.phase != "waiting" and not self._alive():
-            self._set_phase("failed", t, reason="actor left the simulation")
-            return
         if self.phase == "waiting":
             self.cruise = sp.lead_speed_mps if sp.lead_speed_mps is not None else ego.v
             if self._spawn(tc.vehicle.getLaneIndex(EGO_ID), sp.lead_gap_m + 4.8, self.cruise):
