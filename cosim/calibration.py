@@ -14,12 +14,16 @@ step the leader (speedMode 0, no checks) gets the speed that brings its front bu
 to the data's next position (``setSpeed``; SUMO's Euler update moves it by speed x 0.1 s), so
 its replay matches the data to float precision and its reported speed is the data's mean speed
 over the step. Vehicles are removed when their pair ends. Collisions only warn and SUMO never
-teleports (``--time-to-teleport -1``); both are counted.
+teleports (``--time-to-teleport -1``); both are counted. The pairs cannot interact physically;
+EIDM's random estimation errors (kept: they are part of the expert) draw from SUMO's shared
+random streams, so a pair's noise realization depends on the set simulated with it; for a given
+set and seed everything is deterministic.
 
 Search: scipy's differential evolution (fixed seed, deferred updating, so the result does not
-depend on the number of worker processes) over a few EIDM attributes within bounds, on a
-deterministic subsample of the training pairs, then evaluated on all training pairs and the
-validation split. ``cosim calibrate-expert`` writes ``cosim/expert_params.json``, which
+depend on the number of worker processes; the starting vector is in its first population) over
+a few EIDM attributes within bounds, on the training pairs (or a deterministic subsample), then
+a short bounded Nelder-Mead polish from the best point; the result is then evaluated on all
+training pairs and on the validation split (``split_pairs``, seed 0, 20 %), never searched. ``cosim calibrate-expert`` writes ``cosim/expert_params.json``, which
 ``cosim.sumo.backend`` then loads into ``EXPERT_VTYPE``.
 """
 from __future__ import annotations
@@ -50,11 +54,19 @@ EXPERT_PARAMS_PATH = Path(__file__).resolve().parent / "expert_params.json"
 
 # The attributes fitted by default and their search bounds. Others (e.g. "treaction",
 # "jerkmax", "delta", "sigmagap") can be added with --params NAME:LO:HI.
+# A one-at-a-time sensitivity check on the 80 training pairs (start 4.70 m) showed tau, minGap,
+# accel, decel and treaction to matter (0.05-1 m); delta, tpreview and speedFactor do not
+# (< 0.01 m: the pairs stay far below the desired speed); the estimation-error sigmas only
+# add noise (they are the expert's human-like imperfections and are kept, not fitted).
+# Lower bounds keep the expert usable on the Strip: with decel free down to 0.5 m/s^2 the
+# search ran to that bound (b = 0.53, train 4.39 m, val 5.12 m), a driver that brakes for
+# red lights and stopped queues from far away; SUMO also uses decel in its safe-speed checks.
 DEFAULT_BOUNDS: dict[str, tuple[float, float]] = {
-    "accel": (0.3, 4.0),  # [m/s^2]
-    "decel": (0.5, 5.0),  # [m/s^2] comfortable deceleration (IDM's b)
+    "accel": (0.5, 4.0),  # [m/s^2]
+    "decel": (1.0, 5.0),  # [m/s^2] comfortable deceleration (IDM's b)
     "tau": (0.3, 2.5),  # [s] desired time headway
     "minGap": (0.5, 5.0),  # [m] standstill gap (IDM's s0)
+    "treaction": (0.1, 2.0),  # [s] EIDM's maximal reaction time
 }
 # EIDM's own defaults (SUMO's MSCFModel_EIDM) for attributes the expert type does not set:
 # used as the starting point when such an attribute is fitted.
@@ -301,11 +313,15 @@ def _pool_map(workers: int):
     return pool, pool.map
 
 
-def calibrate(pairs: list[Pair], bounds: dict[str, tuple[float, float]] | None = None, budget: int = 400,
-              search_pairs: int | None = 40, seed: int = 0, split_seed: int = 0, val_frac: float = 0.2,
-              workers: int = 2, sumo_seed: int = 0, log=print) -> dict:
-    """Fit ``bounds``' attributes on the training split of ``pairs``; the JSON-ready record."""
-    from scipy.optimize import differential_evolution
+def calibrate(pairs: list[Pair], bounds: dict[str, tuple[float, float]] | None = None, budget: int = 1500,
+              search_pairs: int | None = None, seed: int = 0, split_seed: int = 0, val_frac: float = 0.2,
+              workers: int = 2, sumo_seed: int = 0, polish_budget: int = 200, log=print) -> dict:
+    """Fit ``bounds``' attributes on the training split of ``pairs``; the JSON-ready record.
+
+    Differential evolution (``budget`` evaluations, the starting vector in its first
+    population, so the result is never worse than the start on the search pairs), then a
+    bounded Nelder-Mead polish from its best point (``polish_budget`` evaluations, sequential)."""
+    from scipy.optimize import differential_evolution, minimize
 
     wall0 = time.perf_counter()
     bounds = dict(bounds or DEFAULT_BOUNDS)
@@ -314,7 +330,7 @@ def calibrate(pairs: list[Pair], bounds: dict[str, tuple[float, float]] | None =
     search = subsample(train, search_pairs, seed=seed)
     x0 = np.array([min(max(start_value(k), bounds[k][0]), bounds[k][1]) for k in names])
     obj = Objective(names, search, seed=sumo_seed)
-    popsize = max(4, int(round(min(15, budget / (8 * len(names))))))  # individuals per parameter
+    popsize = max(4, int(round(min(8, budget / (10 * len(names))))))  # individuals per parameter
     pop = popsize * len(names)
     maxiter = max(1, budget // pop - 1)  # the initial population counts as one generation
     log(f"calibrate: {len(names)} params {names}, {len(search)}/{len(train)} training pairs in the search, "
@@ -322,10 +338,11 @@ def calibrate(pairs: list[Pair], bounds: dict[str, tuple[float, float]] | None =
     history: list[float] = []
     t_gen = [time.perf_counter()]
 
-    def callback(xk, convergence=None):
+    def callback(intermediate_result):
         history.append(time.perf_counter() - t_gen[0])
-        log(f"  generation {len(history)}: best so far {dict(zip(names, np.round(xk, 3)))}  "
-            f"({history[-1]:.0f} s)")
+        xk = intermediate_result.x
+        log(f"  generation {len(history)}: best {float(intermediate_result.fun):.4f} m at "
+            f"{dict(zip(names, np.round(xk, 3).tolist()))}  ({history[-1]:.0f} s)")
 
     pool, mapper = _pool_map(workers)
     try:
@@ -337,10 +354,30 @@ def calibrate(pairs: list[Pair], bounds: dict[str, tuple[float, float]] | None =
         if pool is not None:
             pool.close()
             pool.join()
+    de_s = time.perf_counter() - wall0
+    best_x, best_f, polish = np.asarray(res.x, float), float(res.fun), None
+    log(f"calibrate: DE done in {de_s:.0f} s, {res.nfev} evaluations, best {best_f:.4f} m")
+    if polish_budget > 0:
+        lo = np.array([bounds[k][0] for k in names])
+        hi = np.array([bounds[k][1] for k in names])
+        simplex = [best_x]
+        for j in range(len(names)):  # 5 % of each range, inwards at an upper bound
+            step = 0.05 * (hi[j] - lo[j])
+            v = best_x.copy()
+            v[j] = v[j] + step if v[j] + step <= hi[j] else v[j] - step
+            simplex.append(v)
+        pr = minimize(obj, best_x, method="Nelder-Mead", bounds=list(zip(lo, hi)),
+                      options={"maxfev": polish_budget, "initial_simplex": np.array(simplex),
+                               "xatol": 1e-3, "fatol": 1e-4})
+        polish = {"method": "Nelder-Mead", "nfev": int(pr.nfev), "from_m": round(best_f, 4),
+                  "to_m": round(float(pr.fun), 4)}
+        if pr.fun < best_f:
+            best_x, best_f = np.clip(np.asarray(pr.x, float), lo, hi), float(pr.fun)
+        log(f"calibrate: polish {pr.nfev} evaluations, best {best_f:.4f} m")
     search_s = time.perf_counter() - wall0
-    fitted = obj.params(res.x)
+    fitted = obj.params(best_x)
     start = {k: start_value(k) for k in names}
-    log(f"calibrate: search done in {search_s:.0f} s, {res.nfev} evaluations, best {res.fun:.3f} m; evaluating")
+    log(f"calibrate: search done in {search_s:.0f} s; evaluating on train and val")
     evals = {}
     for label, params in (("fitted", fitted), ("start", start)):
         for split_name, ps in (("train", train), ("val", val), ("search", search)):
@@ -362,13 +399,13 @@ def calibrate(pairs: list[Pair], bounds: dict[str, tuple[float, float]] | None =
         "train": {"fitted": summary(evals[("fitted", "train")]), "start": summary(evals[("start", "train")])},
         "val": {"fitted": summary(evals[("fitted", "val")]), "start": summary(evals[("start", "val")])},
         "search": {"fitted": summary(evals[("fitted", "search")]), "start": summary(evals[("start", "search")]),
-                   "best_objective_m": round(float(res.fun), 4)},
+                   "best_objective_m": round(best_f, 4)},
         "pairs": {"search": [p.pair_id for p in search], "train": [p.pair_id for p in train],
                   "val": [p.pair_id for p in val]},
         "split": {"seed": split_seed, "val_frac": val_frac},
         "optimizer": {"method": "scipy.optimize.differential_evolution", "seed": seed, "budget": budget,
                       "popsize_total": pop, "generations": int(res.nit), "nfev": int(res.nfev),
-                      "message": str(res.message), "workers": workers},
+                      "message": str(res.message), "workers": workers, "polish": polish},
         "sumo": {"step_length_s": STEP_S, "seed": sumo_seed, "road_speed_mps": round(ROAD_SPEED_MPS, 3),
                  "version": _sumo_version()},
         "timing_s": {"search": round(search_s, 1), "total": round(time.perf_counter() - wall0, 1)},
@@ -414,11 +451,13 @@ def add_calibrate_parser(subparsers) -> argparse.ArgumentParser:
                     "differential evolution on the mean spacing RMSE; writes cosim/expert_params.json.")
     p.add_argument("--pairs", default=None,
                    help="vendored folder (default driveirl/data/ngsim_i80), a pairs.npz, or the shared format folder")
-    p.add_argument("--budget", type=int, default=400, help="objective evaluations of the search (default 400)")
-    p.add_argument("--search-pairs", type=int, default=40,
-                   help="training pairs used in the search (deterministic subsample; default 40, 0 = all)")
+    p.add_argument("--budget", type=int, default=1500, help="objective evaluations of the search (default 1500)")
+    p.add_argument("--search-pairs", type=int, default=0,
+                   help="training pairs used in the search (deterministic subsample; default 0 = all)")
     p.add_argument("--params", nargs="*", default=None,
                    help=f"attributes to fit as NAME:LO:HI (default {' '.join(f'{k}:{lo}:{hi}' for k, (lo, hi) in DEFAULT_BOUNDS.items())})")
+    p.add_argument("--polish", type=int, default=200,
+                   help="Nelder-Mead evaluations after the DE search (default 200, 0 = none)")
     p.add_argument("--seed", type=int, default=0, help="optimizer and subsample seed (default 0)")
     p.add_argument("--workers", type=int, default=2, help="processes for the search (default 2; same result for any)")
     p.add_argument("--out", default=str(EXPERT_PARAMS_PATH), help=f"output JSON (default {EXPERT_PARAMS_PATH})")
@@ -436,7 +475,7 @@ def main_calibrate(args) -> int:
         print(f"cosim calibrate-expert: error: {err}", file=sys.stderr)
         return 2
     record = calibrate(pairs, bounds, budget=args.budget, search_pairs=args.search_pairs or None,
-                       seed=args.seed, workers=args.workers)
+                       seed=args.seed, workers=args.workers, polish_budget=args.polish)
     record["pairs_source"] = str(args.pairs or "vendored")
     out = Path(args.out)
     out.parent.mkdir(parents=True, exist_ok=True)
@@ -457,8 +496,9 @@ def format_record(rec: dict) -> str:
         s, f = rec[split]["start"], rec[split]["fitted"]
         rows.append(f"| {split} | {f['n_pairs']} | {s['spacing_rmse_mean_m']:.3f} | {f['spacing_rmse_mean_m']:.3f} | "
                     f"{s['speed_rmse_mean_mps']:.3f} / {f['speed_rmse_mean_mps']:.3f} |")
+    pol = rec["optimizer"].get("polish") or {}
     rows.append(f"\nsearch {rec['timing_s']['search']:.0f} s, total {rec['timing_s']['total']:.0f} s, "
-                f"{rec['optimizer']['nfev']} evaluations")
+                f"{rec['optimizer']['nfev']} DE + {pol.get('nfev', 0)} polish evaluations")
     return "\n".join(rows)
 
 

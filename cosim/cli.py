@@ -34,6 +34,15 @@ def _cmd_run(args) -> int:
     return 0
 
 
+def _cmd_record(args) -> int:
+    from cosim.record import record
+
+    index = record(args.config, out=args.out, workers=args.workers)
+    print(f"recorded {index['total_runs']} runs, {index['total_windows']} windows "
+          f"({index['wall_s']} s); tags {index['tag_counts']}")
+    return 0
+
+
 def _cmd_networks(args) -> int:
     from cosim.networks import build_all
 
@@ -54,6 +63,11 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--out", help="output folder (default results/runs/<scenario>/<timestamp>_<planner>_seed<N>)")
     r.add_argument("--gui", action="store_true", help="show the run in sumo-gui (socket TraCI)")
     r.set_defaults(func=_cmd_run)
+    rc = sub.add_parser("record", help="record SUMO-expert demonstrations (scenarios/record/*.yaml)")
+    rc.add_argument("config", help="record config YAML, e.g. scenarios/record/record_default.yaml")
+    rc.add_argument("--out", help="dataset folder (default: the config's out, results/cache/demos/sumo_expert)")
+    rc.add_argument("--workers", type=int, help="parallel SUMO processes (default: the config's, 2)")
+    rc.set_defaults(func=_cmd_record)
     n = sub.add_parser("networks", help="network tools")
     nsub = n.add_subparsers(dest="networks_command", required=True)
     b = nsub.add_parser("build", help="rebuild every network from its plain-XML sources")
@@ -64,6 +78,7 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     from cosim.scenario import ScenarioError
     from cosim.sumo.mapping import RouteError
+    from cosim.record import RecordConfigError
     from driveirl.registry import PlannerLoadError
 
     args = build_parser().parse_args(argv)
@@ -72,7 +87,7 @@ def main(argv: list[str] | None = None) -> int:
     except ScenarioError as err:
         print(f"cosim: error: {err}", file=sys.stderr)
         return 2
-    except (RouteError, PlannerLoadError, UsageError) as err:
+    except (RouteError, PlannerLoadError, UsageError, RecordConfigError) as err:
         where = f"{args.scenario}: " if getattr(args, "scenario", None) else ""
         print(f"cosim: error: {where}{err}", file=sys.stderr)
         return 2

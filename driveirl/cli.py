@@ -1,4 +1,4 @@
-"""``driveirl`` command line. Subcommands: bench (others are added by their modules' owners)."""
+"""``driveirl`` command line. Subcommands: bench, train (others are added by their modules' owners)."""
 from __future__ import annotations
 
 import argparse
@@ -16,6 +16,13 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--threads", type=int, default=1, help="torch threads (default 1)")
     b.add_argument("--seed", type=int, default=0, help="scene seed (default 0)")
     b.add_argument("--no-safety-filter", action="store_true", help="skip the safety filter")
+    t = sub.add_parser("train", help="max-entropy IRL training of the scoring network")
+    t.add_argument("config", help="training config YAML, e.g. driveirl/configs/train_default.yaml")
+    t.add_argument("--out", help="checkpoint path (default: the config's out)")
+    t.add_argument("--epochs", type=int, help="override the number of epochs")
+    t.add_argument("--workers", type=int, help="feature-cache worker processes (default: the config's)")
+    t.add_argument("--cache-dir", dest="cache_dir", help="feature cache folder (default: the config's)")
+    t.add_argument("--threads", type=int, help="torch threads for training (default: the config's)")
     return ap
 
 
@@ -25,6 +32,10 @@ def main(argv: list[str] | None = None) -> int:
         from driveirl.bench import main as bench_main
 
         return bench_main(args)
+    if args.command == "train":
+        from driveirl.train import main as train_main
+
+        return train_main(args)
     return 2
 
 

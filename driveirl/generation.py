@@ -18,14 +18,22 @@ raised to it, so the Dubins parts satisfy |curvature| <= 1 / r_min; beyond the j
 curvature is the route centreline's own (the map's geometry, not bounded here).
 
 Speed profiles. For every path and every acceleration a in the grid, v(t) = clip(v0 + a t, 0,
-v_max) integrated exactly (never reversing; the realised acceleration is 0 once clamped).
+v_max) integrated exactly (and the held variants below) (never reversing; the realised acceleration is 0 once clamped).
 ``v_max`` is the route speed limit (max over the stretch the horizon can reach) unless set in
 the config; if the ego is already faster than that, positive profiles hold its speed.
 
+Accelerate / brake, then hold. A profile may also end its acceleration after a hold time
+t_h and keep the speed reached: v(t) = clip(v0 + a min(t, t_h), 0, v_max). Constant profiles
+alone only settle at 0 or at v_max, so an expert who brakes to a slower lead's speed, or
+accelerates to a cruise speed below the limit, was unreachable (issue 4: on recorded SUMO
+expert windows the mean expert-projection L2 onto the safe set fell from 0.94 m to 0.79 m
+with these profiles, on NGSIM windows from 5.9 m to 3.2 m).
+
 Default grid: 27 accelerations -5.0, -4.75, ..., +1.5 m/s^2 (step 0.25) x 5 radii
 (6, 9, 14, 22, 35 m) = 135 proposals off the centreline; on it, the single centreline path
-with a finer grid of 66 accelerations (-5.0 .. +1.5, step 0.1); 8.0 s horizon at 0.1 s
-(81 samples incl. t = 0).
+with the 27 constant profiles plus the 26 nonzero accelerations held after 1, 2 and 4 s
+(27 + 3 x 26 = 105 proposals; before issue 4: 66 constant profiles at step 0.1); 8.0 s
+horizon at 0.1 s (81 samples incl. t = 0).
 """
 from __future__ import annotations
 
@@ -38,14 +46,15 @@ from driveirl.geometry import dubins_shortest, project_near, project_to_polyline
 from driveirl.proposals import ProposalSet
 
 _DEFAULT_ACCELS = tuple(float(a) for a in np.round(np.arange(-5.0, 1.5 + 1e-9, 0.25), 2))
-_ON_ROUTE_ACCELS = tuple(float(a) for a in np.round(np.arange(-5.0, 1.5 + 1e-9, 0.1), 2))
+_ON_ROUTE_ACCELS = _DEFAULT_ACCELS
+_ON_ROUTE_HOLDS = (1.0, 2.0, 4.0)
 
 
 @dataclass(frozen=True)
 class ProposalConfig:
     accelerations: tuple[float, ...] = _DEFAULT_ACCELS  # [m/s^2] constant profiles, -5.0 .. +1.5
-    # [m/s^2] finer grid used when the ego is on the centreline (one path instead of one per
-    # radius), so that the set keeps 50-150 proposals in both cases
+    # [m/s^2] grid used when the ego is on the centreline (one path instead of one per
+    # radius); with ``hold_times_on_route`` the set keeps 50-150 proposals in both cases
     accelerations_on_route: tuple[float, ...] = _ON_ROUTE_ACCELS
     radii: tuple[float, ...] = (6.0, 9.0, 14.0, 22.0, 35.0)  # [m] Dubins turning radii (>= r_min)
     horizon: float = 8.0  # [s] long enough to stop from 15.6 m/s under the safety filter's rule
@@ -57,6 +66,10 @@ class ProposalConfig:
     on_route_tol_rad: float = 0.05  # [rad] heading error below which it counts as on the route
     join_min_m: float = 3.0  # [m] shortest lookahead to the join point on the route
     path_step_m: float = 0.25  # [m] sampling step of the Dubins part of a path
+    # [s] accelerate / brake for this long, then hold the speed reached: every nonzero
+    # acceleration also gets one profile per hold time (after the plain constant profiles)
+    hold_times: tuple[float, ...] = ()
+    hold_times_on_route: tuple[float, ...] = _ON_ROUTE_HOLDS
 
     @property
     def t(self) -> np.ndarray:
@@ -144,11 +157,14 @@ def speed_limit_along(proposals: ProposalSet, route: Route) -> np.ndarray:
 # Speed profiles
 # ------------------------------------------------------------------------------------------
 
-def speed_profiles(v0: float, accels: np.ndarray, t: np.ndarray, v_max: float):
+def speed_profiles(v0: float, accels: np.ndarray, t: np.ndarray, v_max: float,
+                   hold: np.ndarray | None = None):
     """Exact integration of clamped constant-acceleration profiles.
 
     Returns s (A, T) [m], v (A, T) [m/s], a (A, T) [m/s^2] realised (0 once clamped).
     The upper clamp is max(v_max, v0) so an ego already above v_max never jumps down.
+    ``hold`` (A,) [s]: profile i accelerates for at most hold[i] and then keeps the speed it
+    reached (inf: only the clamps end the acceleration).
     """
     a = np.asarray(accels, dtype=float)[:, None]  # (A, 1)
     t = np.asarray(t, dtype=float)[None, :]  # (1, T)
@@ -158,6 +174,11 @@ def speed_profiles(v0: float, accels: np.ndarray, t: np.ndarray, v_max: float):
     with np.errstate(divide="ignore", invalid="ignore"):
         tb = np.where(a > 0, (upper - v0) / a, np.where(a < 0, v0 / -a, np.inf))
     vb = np.where(a > 0, upper, 0.0)
+    if hold is not None:
+        th = np.asarray(hold, dtype=float)[:, None]
+        early = th < tb
+        tb = np.where(early, th, tb)
+        vb = np.where(early, v0 + a * np.where(np.isfinite(th), th, 0.0), vb)
     tbf = np.where(np.isfinite(tb), tb, 0.0)
     sb = v0 * tbf + 0.5 * a * tbf ** 2
     before = t < tb
@@ -270,6 +291,17 @@ def resolve_v_max(ego: EgoState, route: Route, cfg: ProposalConfig, s0: float | 
     return float(np.max(lim[k0:k1])) * cfg.speed_limit_factor
 
 
+def profile_grid(cfg: ProposalConfig, on_route: bool) -> tuple[np.ndarray, np.ndarray]:
+    """(accelerations (A,), hold times (A,)): the constant profiles first (hold = inf), then
+    every nonzero acceleration once per hold time."""
+    acc = np.asarray(cfg.accelerations_on_route if on_route else cfg.accelerations, dtype=float)
+    holds = cfg.hold_times_on_route if on_route else cfg.hold_times
+    nz = acc[acc != 0.0]
+    a_all = np.concatenate([acc] + [nz for _ in holds])
+    h_all = np.concatenate([np.full(acc.size, np.inf)] + [np.full(nz.size, float(h)) for h in holds])
+    return a_all, h_all
+
+
 def generate(ego: EgoState, route: Route, cfg: ProposalConfig = ProposalConfig(),
              s_hint: float | None = None) -> ProposalSet:
     """All proposals: every path x every acceleration, on the grid cfg.t.
@@ -289,8 +321,8 @@ def generate(ego: EgoState, route: Route, cfg: ProposalConfig = ProposalConfig()
     s_far = float(speed_profiles(ego.v, np.array([a_top]), t, v_max)[0].max())
     paths = build_paths(ego, route, cfg, s_far + 1.0, s0, lat)
     on_route = len(paths) == 1 and not np.isfinite(paths[0].radius)
-    accels = np.asarray(cfg.accelerations_on_route if on_route else cfg.accelerations, dtype=float)
-    s_prof, v_prof, a_prof = speed_profiles(ego.v, accels, t, v_max)  # (A, T)
+    accels, hold = profile_grid(cfg, on_route)
+    s_prof, v_prof, a_prof = speed_profiles(ego.v, accels, t, v_max, hold)  # (A, T)
     A, T = s_prof.shape
     P = A * len(paths)
     xy = np.empty((P, T, 2))

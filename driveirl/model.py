@@ -271,7 +271,7 @@ def _plain(x):
         return x.tolist()
     if isinstance(x, np.generic):
         return x.item()
-    if isinstance(x, Path):
+    if isinstance(x, (Path, str)):  # str subclasses too (e.g. torch.__version__)
         return str(x)
     if hasattr(x, "to_dict"):
         return _plain(x.to_dict())

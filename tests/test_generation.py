@@ -41,7 +41,10 @@ def test_default_grid_and_counts():
     assert CFG.n_steps == 81 and CFG.t[-1] == pytest.approx(8.0)
     r = straight_route()
     on = generate(ego(y=0.05), r, CFG)
-    assert on.n == len(CFG.accelerations_on_route) == 66 and np.all(np.isinf(on.radius))
+    # issue 4: 27 constant profiles + the 26 nonzero ones held after 1, 2, 4 s (was 66 constant)
+    n_on = len(CFG.accelerations_on_route) + 26 * len(CFG.hold_times_on_route)
+    assert on.n == n_on == 105 and np.all(np.isinf(on.radius))
+    assert 50 <= on.n <= 150
     off = generate(ego(y=0.8), r, CFG)
     assert off.n == len(acc) * len(CFG.radii)
     assert 50 <= off.n <= 150
@@ -127,7 +130,7 @@ def test_curvature_bounded_by_min_radius():
 def test_on_route_follows_centerline():
     r = curved_route()
     p = generate(ego(x=10.0, y=0.1, yaw=0.02, v=12.0), r, CFG)
-    assert p.n == len(CFG.accelerations_on_route)
+    assert p.n == len(CFG.accelerations_on_route) + 26 * len(CFG.hold_times_on_route)
     _, lat, hd = project_to_polyline(p.xy.reshape(-1, 2), r.centerline, r.s)
     assert np.max(np.abs(lat)) < 0.11  # the ego's own 0.1 m offset at t = 0, then 0
     _, lat_end, _ = project_to_polyline(p.xy[:, -1], r.centerline, r.s)
@@ -148,7 +151,7 @@ def test_route_speed_limit_helpers():
     r = Route(("r",), c, arc_length(c), lim)
     np.testing.assert_allclose(route_speed_limit_at(r, np.array([0.0, 49.5, 50.0, 99.0, 500.0])),
                                [10.0, 10.0, 20.0, 20.0, 20.0])
-    p = generate(ego(x=20.0, y=0.0, v=10.0), r, ProposalConfig(accelerations=(0.0,), accelerations_on_route=(0.0,)))
+    p = generate(ego(x=20.0, y=0.0, v=10.0), r, ProposalConfig(accelerations=(0.0,), accelerations_on_route=(0.0,), hold_times_on_route=()))
     rs = route_s_of_proposals(p, r)
     np.testing.assert_allclose(rs[0], 20.0 + p.s[0], atol=1e-6)
     vl = speed_limit_along(p, r)
@@ -160,3 +163,18 @@ def test_deterministic():
     a = generate(ego(y=0.7), r, CFG)
     b = generate(ego(y=0.7), r, CFG)
     assert np.array_equal(a.xy, b.xy) and np.array_equal(a.yaw, b.yaw)
+
+
+def test_hold_profiles_accelerate_then_hold():
+    t = np.arange(81) * 0.1
+    s, v, a = speed_profiles(10.0, np.array([-2.0, 1.0, -2.0]), t, 15.6,
+                             hold=np.array([2.0, 3.0, np.inf]))
+    assert v[0, 20] == pytest.approx(6.0) and np.allclose(v[0, 21:], 6.0)  # braked 2 s, holds
+    assert v[1, 30] == pytest.approx(13.0) and np.allclose(v[1, 31:], 13.0)
+    assert v[2, -1] == 0.0  # constant profile: brakes to a stop
+    assert np.allclose(a[0, 21:], 0.0) and np.allclose(a[0, :20], -2.0)
+    # exact integration: distance = integral of v
+    assert s[0, -1] == pytest.approx(10 * 2 - 0.5 * 2 * 4 + 6.0 * 6.0)
+    assert s[1, -1] == pytest.approx(10 * 3 + 0.5 * 9 + 13.0 * 5.0)
+    ids = np.flatnonzero((t >= 0))
+    assert np.all(np.diff(s[:, ids], axis=1) >= -1e-12)

@@ -25,7 +25,7 @@ def route():
 
 def proposals(v0, accels, x0=0.0):
     e = EgoState(t=0.0, x=x0, y=0.0, yaw=0.0, v=v0, a=0.0, steering=0.0)
-    return generate(e, route(), ProposalConfig(accelerations=tuple(accels), accelerations_on_route=tuple(accels)))
+    return generate(e, route(), ProposalConfig(accelerations=tuple(accels), accelerations_on_route=tuple(accels), hold_times_on_route=()))
 
 
 def stop_distance(v0):

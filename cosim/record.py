@@ -1,0 +1,282 @@
+"""`cosim record CONFIG.yaml`: expert demonstrations from SUMO (source 'sumo_expert').
+
+Runs scenario families on a network with the ego driven by SUMO's expert driver type
+(``simulate(sc, 'expert')``), each family varied by seed, traffic density, ego route and event
+parameters, and saves every run's ``RunLog`` under the dataset folder (default
+``results/cache/demos/sumo_expert/``):
+
+    logs/<run_id>.npz      the RunLog of one run (run_id = scenario_id = the split key)
+    map_<network>.npz      the network's MapContext (driveirl.data.mapio), so that training
+                           rebuilds scenes without SUMO
+    index.json             runs (id, family, seed, density, route, events, steps, end reason,
+                           window count, tag counts, log sha256), totals, config
+
+Configs live in ``scenarios/record/`` (``record_default.yaml``, ``record_tiny.yaml``). A config
+holds the base scenario (traffic mix, network, durations) and a list of families; run i of a
+family draws its variation from ``numpy.random.default_rng([config seed, family index, i])``,
+so the output is deterministic per seed and independent of the number of workers. Runs are
+spread over ``--workers`` spawn processes (libsumo: one SUMO per process). A run whose log and
+spec hash already exist is reused (resumable).
+
+Pickup/drop-off traffic: background flows on the network's ``hotel_routes`` get a
+``<stop parkingArea=BAY duration=..>`` at their bay (the SUMO parkingAreas of the network's
+additional file), added to the demand file that ``simulate`` writes (a wrapper around
+``cosim.sumo.backend.write_demand``, active only inside record workers).
+"""
+from __future__ import annotations
+
+import copy
+import hashlib
+import json
+import multiprocessing as mp
+import re
+import time
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+DEFAULT_OUT = Path("results/cache/demos/sumo_expert")
+RECORD_FORMAT = 1
+
+
+class RecordConfigError(ValueError):
+    pass
+
+
+# ------------------------------------------------------------------------------ config
+
+def load_config(path: str | Path) -> dict:
+    path = Path(path)
+    try:
+        cfg = yaml.safe_load(path.read_text())
+    except FileNotFoundError:
+        raise RecordConfigError(f"{path}: file not found") from None
+    if not isinstance(cfg, dict) or "families" not in cfg or "base" not in cfg:
+        raise RecordConfigError(f"{path}: expected a mapping with 'base' and 'families'")
+    cfg.setdefault("seed", 0)
+    cfg.setdefault("stride_s", 0.5)
+    cfg.setdefault("bay_stop_s", [20.0, 60.0])
+    return cfg
+
+
+def _pick(rng, spec):
+    """A value from a spec: scalar, [lo, hi] range (uniform) or {choice: [...]}."""
+    if isinstance(spec, dict) and "choice" in spec:
+        opts = spec["choice"]
+        return copy.deepcopy(opts[int(rng.integers(len(opts)))])
+    if isinstance(spec, list) and len(spec) == 2 and all(isinstance(x, (int, float)) for x in spec):
+        lo, hi = float(spec[0]), float(spec[1])
+        return round(float(rng.uniform(lo, hi)), 2)
+    return copy.deepcopy(spec)
+
+
+def _resolve(rng, tree):
+    if isinstance(tree, dict) and "choice" not in tree:
+        return {k: _resolve(rng, v) for k, v in tree.items()}
+    if isinstance(tree, list) and not (len(tree) == 2 and all(isinstance(x, (int, float)) for x in tree)):
+        return [_resolve(rng, v) for v in tree]
+    return _pick(rng, tree)
+
+
+def run_specs(cfg: dict) -> list[dict]:
+    """Every run of the config: id, family, scenario dict (validated later), meta."""
+    specs = []
+    base = cfg["base"]
+    for fi, fam in enumerate(cfg["families"]):
+        n = int(fam.get("runs", 1))
+        for i in range(n):
+            rng = np.random.default_rng([int(cfg["seed"]), fi, i])
+            sc = copy.deepcopy(base)
+            density = float(_pick(rng, fam.get("density", cfg.get("density", 1.0))))
+            seed = int(rng.integers(0, 2 ** 31 - 1))
+            ego = _resolve(rng, fam.get("ego", {}))
+            sc["ego"] = {**sc.get("ego", {}), **ego}
+            sc["name"] = f"{fam['name']}_{i:03d}"
+            sc["seed"] = seed
+            if "duration_s" in fam:
+                sc["duration_s"] = float(_pick(rng, fam["duration_s"]))
+            flows = [dict(f) for f in sc.get("traffic", {}).get("flows", [])]
+            flows += [dict(f) for f in fam.get("extra_flows", [])]
+            for f in flows:
+                f["vehs_per_hour"] = round(max(float(f["vehs_per_hour"]) * density, 1.0), 1)
+            traffic = dict(sc.get("traffic", {}))
+            traffic["flows"] = flows
+            if "pedestrians_per_hour" in fam:
+                pph = float(_pick(rng, fam["pedestrians_per_hour"]))
+                traffic["pedestrians"] = {"enabled": pph > 0, "persons_per_hour": pph}
+            sc["traffic"] = traffic
+            sc["events"] = [_resolve(rng, e) for e in fam.get("events", [])]
+            sc["planner"] = {"name": "expert"}
+            sc["outputs"] = {"expert_reference": False}
+            specs.append({"run_id": sc["name"], "family": fam["name"], "density": density,
+                          "scenario": sc,
+                          "bay_stop_s": float(rng.uniform(*cfg["bay_stop_s"]))})
+    return specs
+
+
+def spec_hash(spec: dict) -> str:
+    from cosim.runner import LOG_VERSION
+
+    d = dict(spec, _log_version=LOG_VERSION)
+    return hashlib.sha256(json.dumps(d, sort_keys=True).encode()).hexdigest()[:16]
+
+
+# ------------------------------------------------------------------------------ demand with bay stops
+
+_FLOW_RE = re.compile(r'<flow (.*?)route="flow_route_(\d+)"(.*?)/>')
+
+
+def _with_bay_stops(write_demand, stop_s: float):
+    def wrapped(sc, meta, path, *a, **kw):
+        out = write_demand(sc, meta, path, *a, **kw)
+        bays = meta.get("hotel_routes", {})
+        hotel_idx = {i: bays[f.route] for i, f in enumerate(sc.traffic.flows)
+                     if isinstance(f.route, str) and f.route in bays}
+        if not hotel_idx:
+            return out
+        text = Path(path).read_text()
+
+        def sub(m):
+            i = int(m.group(2))
+            if i not in hotel_idx:
+                return m.group(0)
+            return (f'<flow {m.group(1)}route="flow_route_{i}"{m.group(3)}>'
+                    f'<stop parkingArea="{hotel_idx[i]}" duration="{stop_s:.1f}"/></flow>')
+
+        Path(path).write_text(_FLOW_RE.sub(sub, text))
+        return out
+
+    return wrapped
+
+
+# ------------------------------------------------------------------------------ one run
+
+def _intersections(meta: dict) -> list[str]:
+    return [str(x.get("junction", x.get("name"))) for x in meta.get("intersections", [])]
+
+
+def record_one(args) -> dict:
+    """Worker: run one spec (or reuse its log), return its index entry."""
+    spec, out_dir, stride_s = args
+    from cosim import runner
+    from cosim.networks import network_files
+    from cosim.scenario import parse_scenario
+    from cosim.sumo.mapping import load_net_map
+    from driveirl.data.demos import tag_counts, window_starts, window_tags
+    from driveirl.runlog import RunLog
+
+    out_dir = Path(out_dir)
+    log_path = out_dir / "logs" / f"{spec['run_id']}.npz"
+    meta_path = out_dir / "logs" / f"{spec['run_id']}.json"
+    h = spec_hash(spec)
+    sc = parse_scenario(spec["scenario"], f"{spec['run_id']} (record)")
+    files = network_files(sc.network)
+    ctx = load_net_map(str(files.net)).context
+    entry = None
+    if log_path.exists() and meta_path.exists():
+        old = json.loads(meta_path.read_text())
+        if old.get("spec_hash") == h:
+            entry = old
+            log = RunLog.load(log_path)
+    if entry is None:
+        t0 = time.perf_counter()
+        orig = runner.write_demand
+        runner.write_demand = _with_bay_stops(orig, spec["bay_stop_s"])
+        try:
+            for attempt in range(4):  # a blocked insertion point: move the start 25 m on
+                try:
+                    out = runner.simulate(sc, runner.EXPERT, run_dir=out_dir / "tmp" / spec["run_id"])
+                    break
+                except RuntimeError as err:
+                    if "could not insert" not in str(err) or attempt == 3:
+                        raise
+                    ego = sc.ego.model_copy(update={"start_pos_m": sc.ego.start_pos_m + 25.0})
+                    sc = sc.model_copy(update={"ego": ego})
+        finally:
+            runner.write_demand = orig
+        log = out.log
+        log_path.parent.mkdir(parents=True, exist_ok=True)
+        tmp = log_path.with_name(log_path.stem + ".tmp.npz")
+        log.save(tmp)
+        tmp.replace(log_path)
+        entry = {"run_id": spec["run_id"], "family": spec["family"], "seed": sc.seed,
+                 "density": spec["density"], "route": sc.ego.route, "start_lane": sc.ego.start_lane,
+                 "start_pos_m": sc.ego.start_pos_m, "speed_mps": sc.ego.speed_mps,
+                 "events": [e.model_dump(mode="json") for e in sc.events],
+                 "duration_s": sc.duration_s, "steps": log.n_steps, "end_reason": out.end_reason,
+                 "teleports": out.teleports, "spec_hash": h, "wall_s": round(time.perf_counter() - t0, 2),
+                 "log_sha256": hashlib.sha256(log_path.read_bytes()).hexdigest()}
+    ks = window_starts(log, stride_s)
+    tags = window_tags(log, ctx, ks, set(_intersections(files.meta)))
+    entry = dict(entry, stride_s=stride_s, windows=len(ks), tags=tag_counts(tags))
+    meta_path.write_text(json.dumps(entry, indent=1, sort_keys=True))
+    return entry
+
+
+# ------------------------------------------------------------------------------ driver
+
+def record(config_path: str | Path, out: str | Path | None = None, workers: int | None = None,
+           progress: bool = True) -> dict:
+    cfg = load_config(config_path)
+    out_dir = Path(out) if out else Path(cfg.get("out", DEFAULT_OUT))
+    workers = int(workers or cfg.get("workers", 2))
+    specs = run_specs(cfg)
+    from cosim.networks import network_files
+    from cosim.scenario import parse_scenario
+    from cosim.sumo.mapping import build_route, load_net_map, route_edges
+    from driveirl.data.mapio import save_map
+
+    # validate every scenario and its lane chain up front (one-line errors, before any run)
+    for s in specs:
+        sc = parse_scenario(s["scenario"], f"{config_path}: run {s['run_id']}")
+        files = network_files(sc.network)
+        nm = load_net_map(str(files.net))
+        build_route(nm, route_edges(sc.ego.route, files.meta, f"{config_path}: {s['run_id']} ego.route"),
+                    sc.ego.start_lane)
+    networks = sorted({s["scenario"]["network"] for s in specs})
+    out_dir.mkdir(parents=True, exist_ok=True)
+    for net in networks:
+        files = network_files(net)
+        save_map(load_net_map(str(files.net)).context, out_dir / f"map_{net}.npz")
+    t0 = time.perf_counter()
+    jobs = [(s, str(out_dir), float(cfg["stride_s"])) for s in specs]
+    entries = []
+    if workers <= 1:
+        it = map(record_one, jobs)
+        for i, e in enumerate(it):
+            entries.append(e)
+            _bar(i + 1, len(jobs), t0, progress)
+    else:
+        ctxm = mp.get_context("spawn")
+        with ctxm.Pool(workers) as pool:
+            for i, e in enumerate(pool.imap(record_one, jobs)):
+                entries.append(e)
+                _bar(i + 1, len(jobs), t0, progress)
+    if progress:
+        print()
+    from driveirl.data.demos import TAGS
+
+    tot = {t: sum(e["tags"][t] for e in entries) for t in TAGS}
+    index = {
+        "format": RECORD_FORMAT, "source": "sumo_expert", "config": cfg,
+        "config_file": str(config_path), "networks": networks,
+        "intersections": {net: _intersections(network_files(net).meta) for net in networks},
+        "runs": sorted(entries, key=lambda e: e["run_id"]),
+        "total_runs": len(entries), "total_steps": int(sum(e["steps"] for e in entries)),
+        "total_windows": int(sum(e["windows"] for e in entries)), "tag_counts": tot,
+        "wall_s": round(time.perf_counter() - t0, 1), "workers": workers,
+    }
+    (out_dir / "index.json").write_text(json.dumps(index, indent=1, sort_keys=True))
+    return index
+
+
+def _bar(i, n, t0, on):
+    if not on:
+        return
+    w = 30
+    f = int(w * i / max(n, 1))
+    el = time.perf_counter() - t0
+    eta = el / i * (n - i) if i else 0.0
+    print(f"\rrecord [{'#' * f}{'.' * (w - f)}] {i}/{n} runs {el:6.0f}s eta {eta:5.0f}s",
+          end="", flush=True)

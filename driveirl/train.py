@@ -1,0 +1,731 @@
+"""Maximum-entropy IRL training of the scoring network (paper Sec. 3.4 and 4; ``driveirl train``).
+
+Pipeline (``train(config)``):
+
+1. Data. Demonstrations (:mod:`driveirl.data.demos`) from the configured sources:
+   ``sumo_expert`` - the RunLogs recorded by ``cosim record`` (dataset folder with
+   ``index.json``, ``logs/*.npz``, ``map_<net>.npz``), and ``ngsim`` - the vendored NGSIM I-80
+   pairs (``driveirl.data.ngsim.load_pairs``). Windows every ``stride_s``.
+2. Split 3:1:1 train/val/test BY ``scenario_id`` (recorded run id / NGSIM pair id):
+   ``sha256(f"{split_seed}:{scenario_id}")`` mod 5 -> 0,1,2 train, 3 val, 4 test.
+3. Candidates per window exactly as the planner makes them: ``generation.generate`` from the
+   ego state at t0, ``prediction.predict`` of the road users within 120 m, then the safety
+   filter first. The ground truth is projected onto the SAFE set by average L2 (the safe
+   candidate with the least mean position distance to the expert future over the candidates'
+   horizon, 8 s); windows without a safe candidate are skipped and counted. The softmax runs
+   over the safe candidates of the scene (the set the planner chooses from).
+4. Augmentation of the initial state (train split only): the ego at t0 is perturbed
+   (zero-mean Gaussian, longitudinal / lateral offset in the ego frame, heading, speed clamped
+   at 0; low noise 1.2 m, 0.8 m, 0.1 rad, 0.1 m/s, high noise 2.5, 1.5, 0.3, 0.2) and the
+   candidates are regenerated from it; the expert future stays. ``augment.copies`` = K draws
+   per window are pre-computed once into the feature cache; epoch e uses draw
+   ``(e + window_hash) mod K`` of each window. Val / test use the unperturbed state.
+5. Feature cache on disk (``cache_dir``): one shard per log / NGSIM pair holding all its
+   windows x draws (features float16, the GT index, projection errors). The shard key is a
+   sha256 of the log's bytes (or the pair's arrays), the window / split / augmentation
+   settings and the proposal, prediction, safety and feature configs, so a changed config
+   recomputes. Shards are computed by ``workers`` spawn processes.
+6. Loss: focal max-entropy NLL, -(1 - P)^gamma log P with gamma = 2, P the softmax of the
+   rewards over each scene's OWN candidates (batches concatenate scenes; padded per batch to
+   the largest scene with -inf logits), averaged over the scenes of the batch.
+7. Optimiser: Adam lr 1e-3, batch 64 scenes, CosineAnnealingWarmRestarts(T_0 = 7 epochs,
+   eta_min = 1e-4) stepped after every batch with the fractional epoch e + i / n_batches;
+   20 epochs. The checkpoint is the model after the last epoch (the per-epoch table is kept).
+8. Determinism: ``seed`` seeds torch (``torch.manual_seed``) and every numpy Generator (data
+   order, augmentation draws); the data order is a permutation of the sorted window list.
+   Two runs with the same config, thread count and cache give identical losses.
+
+Reported per epoch: train / val NLL (mean -log P; train in training mode on the augmented
+draws as the epoch sees them), the focal loss, top-1 agreement with the projected ground
+truth (argmax reward == projected index), and the expert-projection L2 of the candidate set
+(appendix A.1: mean over windows of the average L2 between the expert future and its
+projection), also with yaw (per step L2 + 2.5 |heading difference|, principal value).
+
+BatchNorm running statistics are buffers of the state dict, so the checkpoint carries the
+input normalisation. Data balancing (appendix "Data balancing", off by default): train
+windows carrying a rare tag are repeated ``factor[tag]`` times per epoch (max over their tags);
+the augmentation draws give the copies variation.
+"""
+from __future__ import annotations
+
+import dataclasses
+import hashlib
+import json
+import math
+import multiprocessing as mp
+import os
+import sys
+import time
+from dataclasses import dataclass, field, replace
+from pathlib import Path
+
+import numpy as np
+import torch
+import yaml
+
+from driveirl.api import PlannerInput
+from driveirl.features import FeatureConfig, compute_features
+from driveirl.generation import ProposalConfig, generate
+from driveirl.geometry import wrap_angle
+from driveirl.prediction import PredictionConfig, predict
+from driveirl.safety import SafetyConfig, safety_filter
+
+CACHE_VERSION = 1
+AUG_NOISE = {"low": (1.2, 0.8, 0.1, 0.1), "high": (2.5, 1.5, 0.3, 0.2), "none": (0.0, 0.0, 0.0, 0.0)}
+YAW_WEIGHT = 2.5  # [m/rad] "l2 with yaw"
+AGENT_RANGE_M = 120.0  # [m] as DriveIRLPlanner.agent_range_m
+
+
+# ------------------------------------------------------------------------------ config
+
+@dataclass(frozen=True)
+class TrainConfig:
+    name: str = "driveirl"
+    seed: int = 0
+    split_seed: int = 0
+    sources: dict = field(default_factory=dict)  # 'sumo_expert': {...}, 'ngsim': {...}
+    stride_s: float = 0.5  # [s] window stride (a source may override)
+    proposals: dict = field(default_factory=dict)  # ProposalConfig overrides
+    features: dict = field(default_factory=dict)  # FeatureConfig overrides
+    model: dict = field(default_factory=dict)  # ModelConfig overrides
+    augment: str = "low"  # 'low' | 'high' | 'none'
+    augment_copies: int = 2  # K pre-drawn augmented copies per train window
+    epochs: int = 20
+    batch_size: int = 64
+    lr: float = 1e-3
+    t0_epochs: int = 7
+    eta_min: float = 1e-4
+    scheduler_step: str = "batch"  # 'batch' (fractional epochs) | 'epoch'
+    focal_gamma: float = 2.0
+    balance: bool = False
+    balance_factors: dict = field(default_factory=lambda: {"right": 4, "left": 4, "close": 2,
+                                                           "asv": 2, "intersection": 1})
+    cache_dir: str = "results/cache/train_features"
+    workers: int = 2
+    threads: int = 2  # torch threads for training
+    out: str = "driveirl/checkpoints/driveirl_default.pt"
+    max_windows_per_source: int | None = None  # cap (evenly spaced) for quick configs
+    progress: bool = True
+    note: str = ""  # free text stored in the checkpoint meta (e.g. a reduced-budget notice)
+    # reduced budgets: train / validate on this many windows, evenly spaced over the sorted
+    # window list (all their cached draws kept); None = all
+    max_train_windows: int | None = None
+    max_val_windows: int | None = None
+
+    @staticmethod
+    def load(path: str | Path, overrides: dict | None = None) -> "TrainConfig":
+        d = yaml.safe_load(Path(path).read_text()) or {}
+        d.update(overrides or {})
+        known = {f.name for f in dataclasses.fields(TrainConfig)}
+        bad = set(d) - known
+        if bad:
+            raise ValueError(f"{path}: unknown keys {sorted(bad)}")
+        return TrainConfig(**d)
+
+    def proposal_cfg(self) -> ProposalConfig:
+        kw = {k: tuple(v) if isinstance(v, list) else v for k, v in self.proposals.items()}
+        return ProposalConfig(**kw)
+
+    def feature_cfg(self) -> FeatureConfig:
+        return FeatureConfig.from_dict({**FeatureConfig().to_dict(), **self.features})
+
+
+def _cfg_dict(obj) -> dict:
+    d = dataclasses.asdict(obj)
+    return json.loads(json.dumps(d, default=lambda x: list(x) if isinstance(x, tuple) else str(x)))
+
+
+# ------------------------------------------------------------------------------ splits
+
+def split_of(scenario_id: str, split_seed: int = 0) -> str:
+    """'train' | 'val' | 'test' (3:1:1) from a hash of the scenario id."""
+    h = int(hashlib.sha256(f"{split_seed}:{scenario_id}".encode()).hexdigest()[:8], 16) % 5
+    return "train" if h < 3 else ("val" if h == 3 else "test")
+
+
+def _u32(s: str) -> int:
+    return int(hashlib.sha256(s.encode()).hexdigest()[:8], 16)
+
+
+# ------------------------------------------------------------------------------ one window
+
+def perturb_ego(ego, rng: np.random.Generator, noise=AUG_NOISE["low"]):
+    """The ego state with Gaussian noise: longitudinal / lateral offset (ego frame), heading,
+    speed (clamped at 0)."""
+    s_lon, s_lat, s_yaw, s_v = noise
+    dl, dt_, dy, dv = rng.normal(size=4) * np.array([s_lon, s_lat, s_yaw, s_v])
+    c, s = math.cos(ego.yaw), math.sin(ego.yaw)
+    return replace(ego, x=ego.x + c * dl - s * dt_, y=ego.y + s * dl + c * dt_,
+                   yaw=float(wrap_angle(ego.yaw + dy)), v=max(ego.v + dv, 0.0))
+
+
+def projection(prop_xy: np.ndarray, prop_yaw: np.ndarray, expert, safe: np.ndarray):
+    """Average-L2 projection of the expert future onto the safe candidates.
+
+    prop_xy (P, T, 2), prop_yaw (P, T) on the relative grid 0, dt, ..; ``expert`` a Trajectory
+    at the same dt with at least T samples. Returns (index or -1, L2 of every candidate (P,),
+    L2-with-yaw of every candidate (P,)).
+    """
+    T = prop_xy.shape[1]
+    exy = np.stack([expert.x[:T], expert.y[:T]], -1)
+    d = np.linalg.norm(prop_xy - exy[None], axis=-1).mean(1)
+    dyaw = np.abs(wrap_angle(prop_yaw - np.asarray(expert.yaw[:T])[None])).mean(1)
+    dy = d + YAW_WEIGHT * dyaw
+    if not np.any(safe):
+        return -1, d, dy
+    idx = np.flatnonzero(safe)
+    return int(idx[np.argmin(d[idx])]), d, dy
+
+
+def candidates(inp: PlannerInput, pcfg: ProposalConfig, pred_cfg: PredictionConfig,
+               safety_cfg: SafetyConfig):
+    """(proposals, predicted, safe mask) exactly as DriveIRLPlanner.plan makes them."""
+    from driveirl.planner import subset_agents
+
+    ego = inp.ego
+    props = generate(ego, inp.route, pcfg)
+    a = inp.agents
+    d = np.hypot(a.xy[:, 0] - ego.x, a.xy[:, 1] - ego.y)
+    keep = np.flatnonzero(np.asarray(a.valid, bool) & (d <= AGENT_RANGE_M))
+    predicted = predict(subset_agents(a, keep), inp.map, props.t, pred_cfg, ego=ego)
+    sres = safety_filter(props, predicted, ego.length, ego.width, safety_cfg)
+    return props, predicted, sres.safe
+
+
+def window_sample(demo, pcfg, fcfg, pred_cfg, safety_cfg, ego=None):
+    """Candidates, safety, GT projection and features of one (possibly perturbed) window.
+    Returns a dict, or None with a reason when no candidate is safe."""
+    from driveirl.planner import _subset_proposals
+
+    inp = demo.scene if ego is None else replace(demo.scene, ego=ego)
+    props, predicted, safe = candidates(inp, pcfg, pred_cfg, safety_cfg)
+    gt, d, dy = projection(props.xy, props.yaw, demo.expert, safe)
+    dmin_all = float(d.min()) if d.size else float("nan")
+    if gt < 0:
+        return {"skip": "no_safe", "n": props.n, "l2_all": dmin_all}
+    idx = np.flatnonzero(safe)
+    sub = props if idx.size == props.n else _subset_proposals(props, idx)
+    feats = compute_features(sub, predicted, inp, fcfg)
+    return {"skip": None, "feats": {k: v.numpy().astype(np.float16) for k, v in feats.items()},
+            "gt": int(np.searchsorted(idx, gt)), "n": props.n, "n_safe": int(idx.size),
+            "l2": float(d[gt]), "l2_yaw": float(dy[gt]), "l2_all": dmin_all,
+            "accel": float(props.accel[gt])}
+
+
+# ------------------------------------------------------------------------------ shards
+
+def _load_source_log(job):
+    from driveirl.data.demos import ngsim_log, ngsim_map
+    from driveirl.data.mapio import load_map
+    from driveirl.runlog import RunLog
+
+    if job["kind"] == "log":
+        return RunLog.load(job["path"]), load_map(job["map"]), set(job.get("junctions") or []) or None
+    from driveirl.data.ngsim import load_pairs
+
+    pairs = {p.pair_id: p for p in load_pairs(job.get("path"))}
+    return ngsim_log(pairs[job["pair_id"]]), ngsim_map(), None
+
+
+def compute_shard(job: dict) -> dict:
+    """Worker: every window x draw of one log / pair -> one npz shard (skips when cached)."""
+    torch.set_num_threads(1)
+    out = Path(job["out"])
+    if out.exists():
+        return json.loads(Path(str(out) + ".json").read_text())
+    from driveirl.data.demos import windows
+
+    pcfg = ProposalConfig(**{k: tuple(v) if isinstance(v, list) else v
+                             for k, v in job["proposals"].items()})
+    fcfg = FeatureConfig.from_dict(job["features"])
+    pred_cfg, safety_cfg = PredictionConfig(), SafetyConfig()
+    log, ctx, junctions = _load_source_log(job)
+    demos = windows(log, ctx, job["stride_s"], source=job["source"], scenario_id=job["scenario_id"],
+                    run_id=job["scenario_id"], junctions=junctions)
+    if job.get("keep") is not None:
+        keep = set(job["keep"])
+        demos = [d for d in demos if d.k0 in keep]
+    noise = AUG_NOISE[job["augment"]]
+    draws = int(job["draws"])
+    feats: dict[str, list] = {}
+    rows = []
+    skipped = {"no_safe": 0}
+    for d in demos:
+        for j in range(draws):
+            if job["augmented"]:
+                rng = np.random.default_rng([job["seed"], _u32(job["scenario_id"]), d.k0, j])
+                ego = perturb_ego(d.scene.ego, rng, noise)
+            else:
+                ego = None
+            r = window_sample(d, pcfg, fcfg, pred_cfg, safety_cfg, ego)
+            if r["skip"]:
+                skipped[r["skip"]] += 1
+                rows.append((d.k0, j, -1, 0, r["n"], math.nan, math.nan, r["l2_all"], math.nan))
+                continue
+            for k, v in r["feats"].items():
+                feats.setdefault(k, []).append(v)
+            rows.append((d.k0, j, r["gt"], r["n_safe"], r["n"], r["l2"], r["l2_yaw"], r["l2_all"],
+                         r["accel"]))
+    rows_a = np.array(rows, float).reshape(-1, 9)
+    tags = {d.k0: d.tags for d in demos}
+    arrays = {f"feat_{k}": np.concatenate(v) for k, v in feats.items()}
+    arrays["rows"] = rows_a
+    tmp = out.with_name(out.stem + ".tmp.npz")
+    out.parent.mkdir(parents=True, exist_ok=True)
+    np.savez(tmp, **arrays)
+    tmp.replace(out)
+    meta = {"scenario_id": job["scenario_id"], "source": job["source"], "split": job["split"],
+            "windows": len(demos), "draws": draws, "skipped": skipped,
+            "tags": {str(k): list(v) for k, v in tags.items()}}
+    Path(str(out) + ".json").write_text(json.dumps(meta))
+    return meta
+
+
+@dataclass
+class Split:
+    """Cached samples of one split: features concatenated over samples (rows = candidates)."""
+
+    feats: dict  # name -> float16 (R, L, D)
+    start: np.ndarray  # (S,) first row of each sample
+    count: np.ndarray  # (S,) candidates of each sample
+    gt: np.ndarray  # (S,) projected GT index within the sample's candidates
+    window: np.ndarray  # (S,) window id (samples of one window share it; draws differ)
+    draw: np.ndarray  # (S,)
+    l2: np.ndarray  # (S,) [m] expert-projection L2
+    l2_yaw: np.ndarray  # (S,)
+    tags: list  # per window id: tuple of tags
+    n_windows: int = 0
+
+
+def subsample_windows(split: Split, n: int | None) -> Split:
+    """Keep the samples of n windows evenly spaced over the window ids (deterministic)."""
+    if n is None or split.n_windows <= n:
+        return split
+    ids = np.unique(split.window)
+    keep = set(ids[np.linspace(0, len(ids) - 1, n).round().astype(int)].tolist())
+    m = np.array([w in keep for w in split.window], bool)
+    return Split(split.feats, split.start[m], split.count[m], split.gt[m], split.window[m],
+                 split.draw[m], split.l2[m], split.l2_yaw[m], split.tags, split.n_windows)
+
+
+def _load_split(metas, paths, names) -> Split:
+    feats = {n: [] for n in names}
+    start, count, gt, window, draw, l2, l2y, tags = [], [], [], [], [], [], [], []
+    row0 = 0
+    wid = 0
+    for meta, p in zip(metas, paths):
+        with np.load(p) as z:
+            rows = z["rows"]
+            arr = {n: z[f"feat_{n}"] for n in names} if len(rows) and np.any(rows[:, 2] >= 0) else None
+        if arr is not None:
+            for n in names:
+                feats[n].append(arr[n])
+        win_ids = {}
+        r_off = 0
+        for r in rows:
+            k0, j, g, ns = int(r[0]), int(r[1]), int(r[2]), int(r[3])
+            if k0 not in win_ids:
+                win_ids[k0] = wid
+                tags.append(tuple(meta["tags"].get(str(k0), ())))
+                wid += 1
+            if g < 0:
+                continue
+            start.append(row0 + r_off)
+            count.append(ns)
+            gt.append(g)
+            window.append(win_ids[k0])
+            draw.append(j)
+            l2.append(r[5])
+            l2y.append(r[6])
+            r_off += ns
+        row0 += r_off
+    cat = {n: (np.concatenate(v) if v else np.zeros((0,) + (1, 1), np.float16)) for n, v in feats.items()}
+    return Split(cat, np.array(start, np.int64), np.array(count, np.int64), np.array(gt, np.int64),
+                 np.array(window, np.int64), np.array(draw, np.int64), np.array(l2, float),
+                 np.array(l2y, float), tags, wid)
+
+
+# ------------------------------------------------------------------------------ loss
+
+def scene_log_softmax(logits: torch.Tensor, scene: torch.Tensor, n_scenes: int):
+    """Per-scene log-softmax of concatenated rewards: returns (B, Pmax) log-probs with -inf in
+    the padding, and the padding mask (True = a real candidate)."""
+    counts = torch.bincount(scene, minlength=n_scenes)
+    pmax = int(counts.max()) if counts.numel() else 0
+    first = torch.cumsum(counts, 0) - counts
+    pos = torch.arange(scene.numel()) - first[scene]
+    padded = torch.full((n_scenes, max(pmax, 1)), float("-inf"), dtype=logits.dtype)
+    padded = padded.index_put((scene, pos), logits)
+    mask = torch.zeros_like(padded, dtype=torch.bool).index_put((scene, pos), torch.tensor(True))
+    return torch.log_softmax(padded, dim=1), mask
+
+
+def focal_nll(logp_gt: torch.Tensor, gamma: float = 2.0) -> torch.Tensor:
+    """-(1 - P)^gamma log P per scene."""
+    p = logp_gt.exp()
+    return -((1.0 - p) ** gamma) * logp_gt
+
+
+def _batch(split: Split, idx: np.ndarray, names):
+    rows = np.concatenate([np.arange(split.start[i], split.start[i] + split.count[i]) for i in idx])
+    feats = {n: torch.from_numpy(split.feats[n][rows].astype(np.float32)) for n in names}
+    scene = torch.from_numpy(np.repeat(np.arange(len(idx)), split.count[idx]))
+    gt = torch.from_numpy(split.gt[idx])
+    return feats, scene, gt
+
+
+def evaluate(model, split: Split, names, gamma: float, batch_size: int = 256) -> dict:
+    model.eval()
+    n = len(split.gt)
+    nll = foc = top1 = 0.0
+    with torch.no_grad():
+        for b0 in range(0, n, batch_size):
+            idx = np.arange(b0, min(b0 + batch_size, n))
+            feats, scene, gt = _batch(split, idx, names)
+            logp, _ = scene_log_softmax(model(feats), scene, len(idx))
+            lg = logp[torch.arange(len(idx)), gt]
+            nll += float(-lg.sum())
+            foc += float(focal_nll(lg, gamma).sum())
+            top1 += float((logp.argmax(1) == gt).sum())
+    n = max(n, 1)
+    return {"nll": nll / n, "focal": foc / n, "top1": top1 / n}
+
+
+# ------------------------------------------------------------------------------ progress
+
+def _progress(it, total, desc, on=True):
+    try:  # tqdm when installed
+        from tqdm import tqdm  # type: ignore
+
+        yield from tqdm(it, total=total, desc=desc, disable=not on)
+        return
+    except ImportError:
+        pass
+    t0 = time.perf_counter()
+    last = 0.0
+    for i, x in enumerate(it):
+        yield x
+        now = time.perf_counter()
+        if on and (now - last > 1.0 or i + 1 == total):
+            last = now
+            w = 30
+            f = int(w * (i + 1) / max(total, 1))
+            el = now - t0
+            eta = el / (i + 1) * (total - i - 1)
+            print(f"\r{desc} [{'#' * f}{'.' * (w - f)}] {i + 1}/{total} {el:6.0f}s eta {eta:5.0f}s",
+                  end="", flush=True)
+    if on:
+        print(flush=True)
+
+
+# ------------------------------------------------------------------------------ data jobs
+
+def _sha256_file(p: Path) -> str:
+    return hashlib.sha256(Path(p).read_bytes()).hexdigest()
+
+
+def _even_subset(items, n):
+    if n is None or len(items) <= n:
+        return items
+    sel = np.linspace(0, len(items) - 1, n).round().astype(int)
+    return [items[i] for i in sorted(set(sel))]
+
+
+def build_jobs(cfg: TrainConfig, log=print) -> tuple[list[dict], dict]:
+    """One job per log / pair and split, with its cache path; and the data provenance."""
+    from driveirl.data.demos import window_starts, ngsim_log
+
+    pcfg, fcfg = cfg.proposal_cfg(), cfg.feature_cfg()
+    common = {"proposals": _cfg_dict(pcfg), "features": fcfg.to_dict(),
+              "prediction": _cfg_dict(PredictionConfig()), "safety": _cfg_dict(SafetyConfig()),
+              "augment": cfg.augment, "copies": cfg.augment_copies, "seed": cfg.seed,
+              "split_seed": cfg.split_seed, "cache_version": CACHE_VERSION}
+    jobs, prov = [], {}
+    cache = Path(cfg.cache_dir)
+    for source, scfg in sorted(cfg.sources.items()):
+        scfg = dict(scfg or {})
+        stride = float(scfg.get("stride_s", cfg.stride_s))
+        src_jobs = []
+        if source == "sumo_expert":
+            d = Path(scfg.get("dir", "results/cache/demos/sumo_expert"))
+            index_p = d / "index.json"
+            if not index_p.exists():
+                rc = scfg.get("record_config", "scenarios/record/record_default.yaml")
+                raise FileNotFoundError(
+                    f"{index_p} not found: record the SUMO-expert demonstrations first with "
+                    f"`cosim record {rc} --out {d}`")
+            index = json.loads(index_p.read_text())
+            junctions = {net: j for net, j in index.get("intersections", {}).items()}
+            prov[source] = {"index": str(index_p), "index_sha256": _sha256_file(index_p),
+                            "runs": len(index["runs"]), "logs": {}}
+            for run in index["runs"]:
+                lp = d / "logs" / f"{run['run_id']}.npz"
+                sha = run.get("log_sha256") or _sha256_file(lp)
+                prov[source]["logs"][run["run_id"]] = sha
+                net = index["networks"][0] if len(index["networks"]) == 1 else "strip"
+                src_jobs.append({"kind": "log", "path": str(lp), "map": str(d / f"map_{net}.npz"),
+                                 "junctions": junctions.get(net), "source": source,
+                                 "scenario_id": run["run_id"], "data_sha": sha,
+                                 "n_windows": int(run.get("windows", -1)), "stride_s": stride})
+        elif source == "ngsim":
+            from driveirl.data.ngsim import load_pairs
+
+            pairs = load_pairs(scfg.get("path"))
+            if scfg.get("max_pairs"):
+                pairs = sorted(pairs, key=lambda p: p.pair_id)[: int(scfg["max_pairs"])]
+            prov[source] = {"path": str(scfg.get("path") or "driveirl/data/ngsim_i80"), "pairs": {}}
+            for p in sorted(pairs, key=lambda p: p.pair_id):
+                h = hashlib.sha256()
+                for a in (p.t, p.x_follower, p.v_follower, p.a_follower, p.x_leader, p.v_leader,
+                          p.a_leader, p.leader_length):
+                    h.update(np.ascontiguousarray(a, np.float64).tobytes())
+                sha = h.hexdigest()
+                prov[source]["pairs"][p.pair_id] = sha
+                n_w = len(window_starts(ngsim_log(p), stride))
+                src_jobs.append({"kind": "ngsim", "path": scfg.get("path"), "pair_id": p.pair_id,
+                                 "source": source, "scenario_id": p.pair_id, "data_sha": sha,
+                                 "n_windows": n_w, "stride_s": stride})
+        else:
+            raise ValueError(f"unknown source {source!r} (sumo_expert | ngsim)")
+        cap = scfg.get("max_windows", cfg.max_windows_per_source)
+        if cap is not None:  # keep evenly spaced logs until the cap
+            total = sum(max(j["n_windows"], 0) for j in src_jobs)
+            if total > cap:
+                frac = cap / total
+                for j in src_jobs:
+                    j["max_windows"] = max(int(round(j["n_windows"] * frac)), 1)
+        for j in src_jobs:
+            split = split_of(j["scenario_id"], cfg.split_seed)
+            aug = split == "train" and cfg.augment != "none"
+            j.update(split=split, augmented=aug, draws=cfg.augment_copies if aug else 1,
+                     augment=cfg.augment, seed=cfg.seed, proposals=common["proposals"],
+                     features=common["features"])
+            key = hashlib.sha256(json.dumps(
+                {**common, "data": j["data_sha"], "stride": stride, "split": split, "aug": aug,
+                 "draws": j["draws"], "max_windows": j.get("max_windows")},
+                sort_keys=True).encode()).hexdigest()[:24]
+            j["out"] = str(cache / f"{source}_{j['scenario_id']}_{key}.npz")
+            jobs.append(j)
+    return jobs, prov
+
+
+def _resolve_keep(job: dict) -> dict:
+    """For capped jobs: the evenly spaced window starts to keep."""
+    if job.get("max_windows") is None:
+        return job
+    from driveirl.data.demos import window_starts
+
+    log, _, _ = _load_source_log(job)
+    ks = window_starts(log, job["stride_s"])
+    return dict(job, keep=_even_subset(ks, job["max_windows"]))
+
+
+def build_cache(jobs: list[dict], workers: int, progress=True) -> list[dict]:
+    todo = [j for j in jobs if not Path(j["out"]).exists()]
+    todo = [_resolve_keep(j) for j in todo]
+    if todo:
+        # biggest first: better load balance
+        order = sorted(range(len(todo)), key=lambda i: -max(todo[i]["n_windows"], 0) * todo[i]["draws"])
+        todo = [todo[i] for i in order]
+        if workers > 1 and len(todo) > 1:
+            ctx = mp.get_context("spawn")
+            with ctx.Pool(workers) as pool:
+                for _ in _progress(pool.imap_unordered(compute_shard, todo), len(todo),
+                                   "features", progress):
+                    pass
+        else:
+            for j in _progress(todo, len(todo), "features", progress):
+                compute_shard(j)
+    return [json.loads(Path(j["out"] + ".json").read_text()) for j in jobs]
+
+
+# ------------------------------------------------------------------------------ train
+
+def _epoch_samples(split: Split, epoch: int, cfg: TrainConfig, rng: np.random.Generator):
+    """Sample indices of one epoch: one draw per window ((epoch + window hash) mod K),
+    repeated per the balancing factors, shuffled."""
+    by_window: dict[int, list[int]] = {}
+    for i, w in enumerate(split.window):
+        by_window.setdefault(int(w), []).append(i)
+    chosen = []
+    for w in sorted(by_window):
+        opts = by_window[w]
+        pick = opts[(epoch + w * 7919) % len(opts)]
+        rep = 1
+        if cfg.balance:
+            rep = max([int(cfg.balance_factors.get(t, 1)) for t in split.tags[w]] + [1])
+        chosen.extend([pick] * rep)
+    chosen = np.array(chosen, np.int64)
+    return chosen[rng.permutation(len(chosen))]
+
+
+def _table(rows: list[dict]) -> str:
+    head = (f"{'epoch':>5} {'lr':>8} {'train_nll':>9} {'train_top1':>10} {'val_nll':>8} "
+            f"{'val_focal':>9} {'val_top1':>8} {'proj_l2_tr':>10} {'proj_l2_val':>11} "
+            f"{'proj_l2yaw_val':>14} {'time_s':>7}")
+    lines = [head]
+    for r in rows:
+        lines.append(f"{r['epoch']:>5d} {r['lr']:>8.2e} {r['train_nll']:>9.4f} {r['train_top1']:>10.3f} "
+                     f"{r['val_nll']:>8.4f} {r['val_focal']:>9.4f} {r['val_top1']:>8.3f} "
+                     f"{r['train_proj_l2_m']:>10.3f} {r['val_proj_l2_m']:>11.3f} "
+                     f"{r['val_proj_l2_yaw']:>14.3f} {r['time_s']:>7.1f}")
+    return "\n".join(lines)
+
+
+def train(cfg: TrainConfig, log=print) -> dict:
+    from driveirl.model import ModelConfig, ScoringNetwork, count_parameters, save_checkpoint
+    from driveirl.data.demos import TAGS
+
+    timings = {}
+    t_all = time.perf_counter()
+    torch.manual_seed(cfg.seed)
+    torch.set_num_threads(max(int(cfg.threads), 1))
+    fcfg = cfg.feature_cfg()
+    names = list(fcfg.enabled)
+
+    t0 = time.perf_counter()
+    jobs, prov = build_jobs(cfg, log)
+    metas = build_cache(jobs, cfg.workers, cfg.progress)
+    timings["cache_s"] = round(time.perf_counter() - t0, 1)
+
+    by_split = {"train": ([], []), "val": ([], []), "test": ([], [])}
+    for j, m in zip(jobs, metas):
+        by_split[j["split"]][0].append(m)
+        by_split[j["split"]][1].append(j["out"])
+    splits = {s: _load_split(ms, ps, names) for s, (ms, ps) in by_split.items()}
+    # dataset statistics
+    stats = {"per_source": {}, "skipped": {}}
+    for j, m in zip(jobs, metas):
+        st = stats["per_source"].setdefault(m["source"], {
+            "scenarios": 0, "windows": 0, "windows_by_split": {"train": 0, "val": 0, "test": 0},
+            "tags": {t: 0 for t in TAGS}})
+        st["scenarios"] += 1
+        st["windows"] += m["windows"]
+        st["windows_by_split"][m["split"]] += m["windows"]
+        for tags in m["tags"].values():
+            for t in tags:
+                st["tags"][t] += 1
+        sk = stats["skipped"].setdefault(m["source"], {"no_safe": 0, "samples": 0})
+        sk["no_safe"] += m["skipped"]["no_safe"]
+        sk["samples"] += m["windows"] * m["draws"]
+    for s, sp in splits.items():
+        stats[f"{s}_samples"] = int(len(sp.gt))
+        stats[f"{s}_windows"] = int(sp.n_windows)
+        stats[f"{s}_proj_l2_m"] = float(np.mean(sp.l2)) if len(sp.l2) else float("nan")
+        stats[f"{s}_proj_l2_yaw"] = float(np.mean(sp.l2_yaw)) if len(sp.l2_yaw) else float("nan")
+        stats[f"{s}_proj_l2_frac_gt_1p5"] = float(np.mean(sp.l2 > 1.5)) if len(sp.l2) else float("nan")
+        stats[f"{s}_candidates_mean"] = float(np.mean(sp.count)) if len(sp.count) else float("nan")
+    log(f"data: {json.dumps({k: v for k, v in stats.items() if k != 'per_source'})}")
+    if len(splits["train"].gt) == 0 or len(splits["val"].gt) == 0:
+        raise RuntimeError("no training or validation samples (check the sources)")
+
+    if cfg.max_train_windows is not None or cfg.max_val_windows is not None:
+        splits["train"] = subsample_windows(splits["train"], cfg.max_train_windows)
+        splits["val"] = subsample_windows(splits["val"], cfg.max_val_windows)
+        stats["train_samples_used"] = int(len(splits["train"].gt))
+        stats["train_windows_used"] = int(len(np.unique(splits["train"].window)))
+        stats["val_samples_used"] = int(len(splits["val"].gt))
+        log(f"reduced budget: training on {stats['train_windows_used']} windows, validating on "
+            f"{stats['val_samples_used']} samples")
+    mcfg = ModelConfig.from_dict({**ModelConfig().to_dict(), **cfg.model})
+    torch.manual_seed(cfg.seed)
+    model = ScoringNetwork(mcfg, fcfg)
+    opt = torch.optim.Adam(model.parameters(), lr=cfg.lr)
+    sched = torch.optim.lr_scheduler.CosineAnnealingWarmRestarts(opt, T_0=cfg.t0_epochs,
+                                                                 eta_min=cfg.eta_min)
+    rng = np.random.default_rng(cfg.seed)
+    rows = []
+    tr = splits["train"]
+    t_train = time.perf_counter()
+    for epoch in range(cfg.epochs):
+        te = time.perf_counter()
+        model.train()
+        order = _epoch_samples(tr, epoch, cfg, rng)
+        nb = int(math.ceil(len(order) / cfg.batch_size))
+        lr_epoch = opt.param_groups[0]["lr"]
+        s_nll = s_foc = s_top = 0.0
+        n_seen = 0
+        batches = range(nb)
+        for bi in _progress(batches, nb, f"epoch {epoch + 1}/{cfg.epochs}", cfg.progress):
+            idx = order[bi * cfg.batch_size:(bi + 1) * cfg.batch_size]
+            feats, scene, gt = _batch(tr, idx, names)
+            logp, _ = scene_log_softmax(model(feats), scene, len(idx))
+            lg = logp[torch.arange(len(idx)), gt]
+            loss = focal_nll(lg, cfg.focal_gamma).mean()
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            opt.step()
+            if cfg.scheduler_step == "batch":
+                sched.step(epoch + (bi + 1) / nb)
+            with torch.no_grad():
+                s_nll += float(-lg.sum())
+                s_foc += float(loss) * len(idx)
+                s_top += float((logp.argmax(1) == gt).sum())
+                n_seen += len(idx)
+        if cfg.scheduler_step != "batch":
+            sched.step()
+        val = evaluate(model, splits["val"], names, cfg.focal_gamma)
+        row = {"epoch": epoch + 1, "lr": lr_epoch, "train_nll": s_nll / n_seen,
+               "train_focal": s_foc / n_seen, "train_top1": s_top / n_seen,
+               "val_nll": val["nll"], "val_focal": val["focal"], "val_top1": val["top1"],
+               "train_proj_l2_m": stats["train_proj_l2_m"], "val_proj_l2_m": stats["val_proj_l2_m"],
+               "val_proj_l2_yaw": stats["val_proj_l2_yaw"], "time_s": time.perf_counter() - te}
+        rows.append(row)
+        log(f"epoch {epoch + 1}: train nll {row['train_nll']:.4f} top1 {row['train_top1']:.3f} | "
+            f"val nll {row['val_nll']:.4f} focal {row['val_focal']:.4f} top1 {row['val_top1']:.3f}")
+    timings["epochs_s"] = round(time.perf_counter() - t_train, 1)
+    test = evaluate(model, splits["test"], names, cfg.focal_gamma) if len(splits["test"].gt) else {}
+    timings["total_s"] = round(time.perf_counter() - t_all, 1)
+    table = _table(rows)
+    log(table)
+    log(f"expert-projection L2 (val, unperturbed): {stats['val_proj_l2_m']:.3f} m, with yaw "
+        f"{stats['val_proj_l2_yaw']:.3f}; train (augmented): {stats['train_proj_l2_m']:.3f} m")
+    if test:
+        log(f"test: nll {test['nll']:.4f} top1 {test['top1']:.3f}")
+    try:
+        import importlib.metadata as md
+
+        version = md.version("driveirl-cosim")
+    except Exception:  # pragma: no cover
+        version = None
+    meta = {
+        "trained": True, "name": cfg.name, "train_config": _cfg_dict(cfg),
+        "proposal_config": _cfg_dict(cfg.proposal_cfg()),
+        "prediction_config": _cfg_dict(PredictionConfig()), "safety_config": _cfg_dict(SafetyConfig()),
+        "normalisation": "per-feature BatchNorm1d; running mean/var are buffers in state_dict",
+        "metrics": rows, "table": table, "test": test, "dataset": stats,
+        "data_hashes": prov, "timings": timings, "parameters": count_parameters(model),
+        "provenance": {"package": "driveirl-cosim", "version": version,
+                       "time_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
+                       "python": sys.version.split()[0], "torch": str(torch.__version__),
+                       "numpy": str(np.__version__)},
+        "loss": f"focal max-ent NLL, gamma {cfg.focal_gamma}, softmax per scene over its safe candidates",
+    }
+    if cfg.note:
+        meta["note"] = cfg.note
+    if cfg.out:
+        save_checkpoint(cfg.out, model, mcfg, fcfg, meta=meta, trained=True)
+        log(f"wrote {cfg.out}")
+    return {"model": model, "metrics": rows, "meta": meta, "test": test, "stats": stats,
+            "timings": timings}
+
+
+def main(args) -> int:
+    overrides = {}
+    if getattr(args, "out", None):
+        overrides["out"] = args.out
+    if getattr(args, "epochs", None) is not None:
+        overrides["epochs"] = args.epochs
+    if getattr(args, "workers", None) is not None:
+        overrides["workers"] = args.workers
+    if getattr(args, "cache_dir", None):
+        overrides["cache_dir"] = args.cache_dir
+    if getattr(args, "threads", None) is not None:
+        overrides["threads"] = args.threads
+    cfg = TrainConfig.load(args.config, overrides)
+    try:
+        train(cfg)
+    except FileNotFoundError as err:
+        print(f"driveirl train: error: {err}", file=sys.stderr)
+        return 2
+    return 0

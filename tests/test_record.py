@@ -1,0 +1,63 @@
+"""`cosim record` with real SUMO: a tiny recording gives expert-mode logs, windows and an index."""
+from __future__ import annotations
+
+import json
+from pathlib import Path
+
+import numpy as np
+
+from cosim.cli import main
+from cosim.record import load_config, record, run_specs
+from driveirl.data.demos import TAGS, windows
+from driveirl.data.mapio import load_map
+from driveirl.runlog import MODE_EXPERT, RunLog
+
+TINY = "scenarios/record/record_tiny.yaml"
+
+
+def test_run_specs_deterministic_and_varied():
+    cfg = load_config("scenarios/record/record_default.yaml")
+    a, b = run_specs(cfg), run_specs(cfg)
+    assert a == b
+    assert len(a) >= 100
+    assert len({s["scenario"]["seed"] for s in a}) == len(a)
+    routes = {json.dumps(s["scenario"]["ego"]["route"]) for s in a}
+    assert len(routes) >= 10
+    kinds = {e["type"] for s in a for e in s["scenario"]["events"]}
+    assert kinds == {"cut_in", "hard_brake"}
+
+
+def test_tiny_recording(tmp_path):
+    out = tmp_path / "demos"
+    assert main(["record", TINY, "--out", str(out), "--workers", "2"]) == 0
+    index = json.loads((out / "index.json").read_text())
+    assert index["total_runs"] == 2 and index["total_windows"] > 0
+    assert set(index["tag_counts"]) == set(TAGS)
+    ctx = load_map(out / "map_strip.npz")
+    n_demos = 0
+    for run in index["runs"]:
+        log = RunLog.load(out / "logs" / f"{run['run_id']}.npz")
+        assert np.all(log.ego_mode == MODE_EXPERT) and run["teleports"] == 0
+        assert log.agents_lane.max() < len(ctx.lanes)
+        demos = windows(log, ctx, index["config"]["stride_s"], scenario_id=run["run_id"])
+        assert len(demos) == run["windows"] > 0
+        n_demos += len(demos)
+        assert demos[0].scene.route.lane_ids == tuple(log.route_lane_ids)
+    assert n_demos == index["total_windows"]
+    # deterministic per seed and independent of the number of workers
+    out2 = tmp_path / "again"
+    idx2 = record(TINY, out=out2, workers=1, progress=False)
+    for r1, r2 in zip(index["runs"], idx2["runs"]):
+        assert r1["log_sha256"] == r2["log_sha256"] or np.array_equal(
+            RunLog.load(out / "logs" / f"{r1['run_id']}.npz").ego_xy,
+            RunLog.load(out2 / "logs" / f"{r2['run_id']}.npz").ego_xy)
+    # reused when the spec did not change
+    idx3 = record(TINY, out=out, workers=1, progress=False)
+    assert [r["wall_s"] for r in idx3["runs"]] == [r["wall_s"] for r in index["runs"]]
+
+
+def test_bad_config_is_a_usage_error(tmp_path, capsys):
+    bad = tmp_path / "bad.yaml"
+    bad.write_text("families: []\n")
+    assert main(["record", str(bad)]) == 2
+    assert "base" in capsys.readouterr().err
