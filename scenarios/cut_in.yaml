@@ -45,4 +45,4 @@ events:
     rel_speed_mps: -2.0    # [m/s] cutter slower than the ego
     lateral_duration_s: 2.0
     start_s: 2.0
-planner: {name: idm}
+planner: {name: driveirl}   # the shipped trained checkpoint; try --planner idm

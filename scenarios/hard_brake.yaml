@@ -32,4 +32,4 @@ events:
     trigger: {at_s: 6.0}   # or {gap_m: 15}
     lead_gap_m: 22.0
     lead_speed_mps: 12.0
-planner: {name: idm}
+planner: {name: driveirl}   # the shipped trained checkpoint; try --planner idm

@@ -97,3 +97,14 @@ def test_socket_traci_matches_libsumo():
     b = simulate(sc, "idm", {}, socket=True)
     np.testing.assert_allclose(a.log.ego_xy, b.log.ego_xy, atol=1e-9)
     np.testing.assert_allclose(a.log.agents_xy, b.log.agents_xy, atol=1e-6)
+
+
+def test_cut_in_runs_the_shipped_driveirl_deterministically(tmp_path, recwarn):
+    sc = load_scenario("scenarios/cut_in.yaml", {"duration_s": 6.0})
+    assert sc.planner.name == "driveirl"
+    a = run_scenario(sc, sc.planner.name, {}, tmp_path / "a")
+    b = run_scenario(sc, sc.planner.name, {}, tmp_path / "b")
+    assert not [w for w in recwarn if "UNTRAINED" in str(w.message)]
+    assert a["planner_info"]["untrained"] is False and a.get("checkpoint_sha256")
+    keep = lambda r: {k: v for k, v in r.items() if k != "versions"}
+    assert json.dumps(keep(a), sort_keys=True) == json.dumps(keep(b), sort_keys=True)
