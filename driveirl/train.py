@@ -78,6 +78,10 @@ AGENT_RANGE_M = 120.0  # [m] as DriveIRLPlanner.agent_range_m
 
 # ------------------------------------------------------------------------------ config
 
+class ConfigError(ValueError):
+    """A bad training config; the message is one line naming the file and field."""
+
+
 @dataclass(frozen=True)
 class TrainConfig:
     name: str = "driveirl"
@@ -114,12 +118,24 @@ class TrainConfig:
 
     @staticmethod
     def load(path: str | Path, overrides: dict | None = None) -> "TrainConfig":
-        d = yaml.safe_load(Path(path).read_text()) or {}
+        """Read a training config; ``ConfigError`` (one line: file, field) on bad input."""
+        try:
+            d = yaml.safe_load(Path(path).read_text()) or {}
+        except FileNotFoundError:
+            raise ConfigError(f"{path}: file not found") from None
+        except yaml.YAMLError as err:
+            raise ConfigError(f"{path}: not valid YAML: {str(err).splitlines()[0]}") from None
+        if not isinstance(d, dict):
+            raise ConfigError(f"{path}: expected a mapping at the top level")
         d.update(overrides or {})
-        known = {f.name for f in dataclasses.fields(TrainConfig)}
-        bad = set(d) - known
+        known = {f.name: f for f in dataclasses.fields(TrainConfig)}
+        bad = sorted(set(d) - set(known))
         if bad:
-            raise ValueError(f"{path}: unknown keys {sorted(bad)}")
+            raise ConfigError(f"{path}: field '{bad[0]}': unknown key")
+        for key, value in d.items():
+            default = getattr(TrainConfig, key, None)
+            if isinstance(default, (int, float)) and not isinstance(default, bool) and not isinstance(value, (int, float)):
+                raise ConfigError(f"{path}: field '{key}': expected a number, got {value!r}")
         return TrainConfig(**d)
 
     def proposal_cfg(self) -> ProposalConfig:
@@ -722,10 +738,10 @@ def main(args) -> int:
         overrides["cache_dir"] = args.cache_dir
     if getattr(args, "threads", None) is not None:
         overrides["threads"] = args.threads
-    cfg = TrainConfig.load(args.config, overrides)
     try:
+        cfg = TrainConfig.load(args.config, overrides)
         train(cfg)
-    except FileNotFoundError as err:
+    except (ConfigError, FileNotFoundError) as err:
         print(f"driveirl train: error: {err}", file=sys.stderr)
         return 2
     return 0

@@ -58,3 +58,17 @@ def test_console_script_runs_a_scenario(tmp_path):
     assert "nuplan_score" in res.stdout
     for name in ("metrics.json", "timing.json", "log.npz", "expert_log.npz", "report.md"):
         assert (out / name).exists(), name
+
+
+@pytest.mark.parametrize("text, needle", [
+    ("bogus: 1\n", "field 'bogus': unknown key"),
+    ("epochs: many\n", "field 'epochs': expected a number"),
+    ("[1, 2\n", "not valid YAML"),
+])
+def test_bad_training_config_is_one_line_exit_2(tmp_path, capsys, text, needle):
+    from driveirl.cli import main as driveirl_main
+
+    path = _write(tmp_path, text)
+    assert driveirl_main(["train", path]) == 2
+    err = capsys.readouterr().err.strip()
+    assert needle in err and path in err and "\n" not in err
