@@ -72,6 +72,9 @@ def build_parser() -> argparse.ArgumentParser:
     nsub = n.add_subparsers(dest="networks_command", required=True)
     b = nsub.add_parser("build", help="rebuild every network from its plain-XML sources")
     b.set_defaults(func=_cmd_networks)
+    from cosim.calibration import add_calibrate_parser
+
+    add_calibrate_parser(sub)
     return p
 
 

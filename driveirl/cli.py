@@ -1,4 +1,4 @@
-"""``driveirl`` command line. Subcommands: bench, train (others are added by their modules' owners)."""
+"""``driveirl`` command line: bench, train, eval-cf."""
 from __future__ import annotations
 
 import argparse
@@ -23,6 +23,9 @@ def build_parser() -> argparse.ArgumentParser:
     t.add_argument("--workers", type=int, help="feature-cache worker processes (default: the config's)")
     t.add_argument("--cache-dir", dest="cache_dir", help="feature cache folder (default: the config's)")
     t.add_argument("--threads", type=int, help="torch threads for training (default: the config's)")
+    from driveirl.carfollow import add_eval_cf_parser
+
+    add_eval_cf_parser(sub)
     return ap
 
 
@@ -36,6 +39,8 @@ def main(argv: list[str] | None = None) -> int:
         from driveirl.train import main as train_main
 
         return train_main(args)
+    if args.command == "eval-cf":
+        return args.func(args)
     return 2
 
 
