@@ -18,10 +18,9 @@ so the output is deterministic per seed and independent of the number of workers
 spread over ``--workers`` spawn processes (libsumo: one SUMO per process). A run whose log and
 spec hash already exist is reused (resumable).
 
-Pickup/drop-off traffic: background flows on the network's ``hotel_routes`` get a
-``<stop parkingArea=BAY duration=..>`` at their bay (the SUMO parkingAreas of the network's
-additional file), added to the demand file that ``simulate`` writes (a wrapper around
-``cosim.sumo.backend.write_demand``, active only inside record workers).
+Pickup/drop-off traffic: background flows on the network's ``hotel_routes`` stop at their
+bay (``Flow.stop_at``, a parkingArea of the network's additional file) for the run's drawn
+dwell time, then merge back.
 """
 from __future__ import annotations
 
@@ -29,7 +28,6 @@ import copy
 import hashlib
 import json
 import multiprocessing as mp
-import re
 import time
 from pathlib import Path
 
@@ -81,8 +79,11 @@ def _resolve(rng, tree):
 
 def run_specs(cfg: dict) -> list[dict]:
     """Every run of the config: id, family, scenario dict (validated later), meta."""
+    from cosim.networks import network_files
+
     specs = []
     base = cfg["base"]
+    hotel_bays = network_files(base["network"]).meta.get("hotel_routes", {})
     for fi, fam in enumerate(cfg["families"]):
         n = int(fam.get("runs", 1))
         for i in range(n):
@@ -109,9 +110,12 @@ def run_specs(cfg: dict) -> list[dict]:
             sc["events"] = [_resolve(rng, e) for e in fam.get("events", [])]
             sc["planner"] = {"name": "expert"}
             sc["outputs"] = {"expert_reference": False}
+            bay_stop_s = float(rng.uniform(*cfg["bay_stop_s"]))
+            for f in flows:  # hotel traffic stops at its bay, then merges back
+                if isinstance(f.get("route"), str) and f["route"] in hotel_bays:
+                    f.update(stop_at=hotel_bays[f["route"]], stop_duration_s=round(bay_stop_s, 1))
             specs.append({"run_id": sc["name"], "family": fam["name"], "density": density,
-                          "scenario": sc,
-                          "bay_stop_s": float(rng.uniform(*cfg["bay_stop_s"]))})
+                          "scenario": sc, "bay_stop_s": bay_stop_s})
     return specs
 
 
@@ -120,34 +124,6 @@ def spec_hash(spec: dict) -> str:
 
     d = dict(spec, _log_version=LOG_VERSION)
     return hashlib.sha256(json.dumps(d, sort_keys=True).encode()).hexdigest()[:16]
-
-
-# ------------------------------------------------------------------------------ demand with bay stops
-
-_FLOW_RE = re.compile(r'<flow (.*?)route="flow_route_(\d+)"(.*?)/>')
-
-
-def _with_bay_stops(write_demand, stop_s: float):
-    def wrapped(sc, meta, path, *a, **kw):
-        out = write_demand(sc, meta, path, *a, **kw)
-        bays = meta.get("hotel_routes", {})
-        hotel_idx = {i: bays[f.route] for i, f in enumerate(sc.traffic.flows)
-                     if isinstance(f.route, str) and f.route in bays}
-        if not hotel_idx:
-            return out
-        text = Path(path).read_text()
-
-        def sub(m):
-            i = int(m.group(2))
-            if i not in hotel_idx:
-                return m.group(0)
-            return (f'<flow {m.group(1)}route="flow_route_{i}"{m.group(3)}>'
-                    f'<stop parkingArea="{hotel_idx[i]}" duration="{stop_s:.1f}"/></flow>')
-
-        Path(path).write_text(_FLOW_RE.sub(sub, text))
-        return out
-
-    return wrapped
 
 
 # ------------------------------------------------------------------------------ one run
@@ -181,20 +157,15 @@ def record_one(args) -> dict:
             log = RunLog.load(log_path)
     if entry is None:
         t0 = time.perf_counter()
-        orig = runner.write_demand
-        runner.write_demand = _with_bay_stops(orig, spec["bay_stop_s"])
-        try:
-            for attempt in range(4):  # a blocked insertion point: move the start 25 m on
-                try:
-                    out = runner.simulate(sc, runner.EXPERT, run_dir=out_dir / "tmp" / spec["run_id"])
-                    break
-                except RuntimeError as err:
-                    if "could not insert" not in str(err) or attempt == 3:
-                        raise
-                    ego = sc.ego.model_copy(update={"start_pos_m": sc.ego.start_pos_m + 25.0})
-                    sc = sc.model_copy(update={"ego": ego})
-        finally:
-            runner.write_demand = orig
+        for attempt in range(4):  # a blocked insertion point: move the start 25 m on
+            try:
+                out = runner.simulate(sc, runner.EXPERT, run_dir=out_dir / "tmp" / spec["run_id"])
+                break
+            except RuntimeError as err:
+                if "could not insert" not in str(err) or attempt == 3:
+                    raise
+                ego = sc.ego.model_copy(update={"start_pos_m": sc.ego.start_pos_m + 25.0})
+                sc = sc.model_copy(update={"ego": ego})
         log = out.log
         log_path.parent.mkdir(parents=True, exist_ok=True)
         tmp = log_path.with_name(log_path.stem + ".tmp.npz")

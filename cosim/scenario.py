@@ -69,6 +69,8 @@ class Flow(_Model):
     vehs_per_hour: float = Field(gt=0.0, le=4000.0)
     depart_lane: str = Field("best", description="SUMO departLane: best, random, free, or an index")
     depart_speed: str = Field("desired", description="SUMO departSpeed")
+    stop_at: str | None = Field(None, description="parkingArea id (a hotel bay of the network) where each vehicle stops, then merges back")
+    stop_duration_s: float = Field(30.0, gt=0.0, description="[s] dwell time at stop_at")
 
 
 class Pedestrians(_Model):

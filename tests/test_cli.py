@@ -31,6 +31,8 @@ ego: {route: main, start_lane: 1}
     (BASE.replace("route: main", "route: nowhere"), "unknown route 'nowhere'"),
     (BASE.replace("start_lane: 1", "start_lane: 7"), "has no lane 7"),
     ("name: [unclosed\n", "not valid YAML"),
+    (BASE + "traffic: {flows: [{route: main, vehs_per_hour: 100, stop_at: nowhere}]}\n",
+     "field 'traffic.flows.0.stop_at': unknown bay 'nowhere'"),
 ])
 def test_bad_scenario_is_one_line_exit_2(tmp_path, capsys, text, needle):
     path = _write(tmp_path, text)

@@ -70,7 +70,7 @@ def _walk_ends(net, edges: list[str]) -> tuple[float, float]:
 
 def write_demand(sc: Scenario, meta: dict, path: Path, ego_length: float, ego_width: float, net=None) -> Path:
     """Route file with the vehicle types, background flows and pedestrian flows of ``sc``."""
-    from cosim.sumo.mapping import route_edges
+    from cosim.sumo.mapping import RouteError, route_edges
 
     end = sc.warmup_s + sc.duration_s + 1.0
     lines = ["<routes>"]
@@ -85,7 +85,14 @@ def write_demand(sc: Scenario, meta: dict, path: Path, ego_length: float, ego_wi
     for i, fl in enumerate(sc.traffic.flows):
         edges = route_edges(fl.route, meta, f"field 'traffic.flows.{i}.route'")
         lines.append(f"  <route id=\"flow_route_{i}\" edges=\"{' '.join(edges)}\"/>")
-        lines.append(f"  <flow {_attrs(dict(id=f'bg{i}', type='background', route=f'flow_route_{i}', begin=0, end=end, vehsPerHour=fl.vehs_per_hour, departLane=fl.depart_lane, departSpeed=fl.depart_speed, departPos='base'))}/>")
+        flow = _attrs(dict(id=f'bg{i}', type='background', route=f'flow_route_{i}', begin=0, end=end, vehsPerHour=fl.vehs_per_hour, departLane=fl.depart_lane, departSpeed=fl.depart_speed, departPos='base'))
+        if fl.stop_at is None:
+            lines.append(f"  <flow {flow}/>")
+            continue
+        bays = {b["id"] for b in meta.get("bays", [])}
+        if fl.stop_at not in bays:
+            raise RouteError(f"field 'traffic.flows.{i}.stop_at': unknown bay '{fl.stop_at}' (known: {', '.join(sorted(bays))})")
+        lines.append(f"  <flow {flow}><stop {_attrs(dict(parkingArea=fl.stop_at, duration=fl.stop_duration_s))}/></flow>")
     ped = sc.traffic.pedestrians
     if ped.enabled and ped.persons_per_hour > 0:
         for name, spec in sorted(meta.get("pedestrian_routes", {}).items()):
