@@ -500,16 +500,3 @@ def format_record(rec: dict) -> str:
     rows.append(f"\nsearch {rec['timing_s']['search']:.0f} s, total {rec['timing_s']['total']:.0f} s, "
                 f"{rec['optimizer']['nfev']} DE + {pol.get('nfev', 0)} polish evaluations")
     return "\n".join(rows)
-
-
-def main(argv: list[str] | None = None) -> int:
-    """Stand-alone entry: ``python -m cosim.calibration calibrate-expert ...``."""
-    ap = argparse.ArgumentParser(prog="python -m cosim.calibration")
-    sub = ap.add_subparsers(dest="command", required=True)
-    add_calibrate_parser(sub)
-    args = ap.parse_args(argv)
-    return args.func(args)
-
-
-if __name__ == "__main__":
-    sys.exit(main())

@@ -353,16 +353,3 @@ def main_eval_cf(args) -> int:
         out.write_text(json.dumps(summary, indent=1) + "\n")
         print(f"wrote {out}")
     return 0
-
-
-def main(argv: list[str] | None = None) -> int:
-    """Stand-alone entry (``python -m driveirl.carfollow ...``), same options as ``driveirl eval-cf``."""
-    ap = argparse.ArgumentParser(prog="python -m driveirl.carfollow")
-    sub = ap.add_subparsers(dest="command", required=True)
-    add_eval_cf_parser(sub)
-    args = ap.parse_args(argv)
-    return args.func(args)
-
-
-if __name__ == "__main__":
-    sys.exit(main())
