@@ -80,6 +80,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 def main(argv: list[str] | None = None) -> int:
     from cosim.scenario import ScenarioError
+    from cosim.sumo.backend import SimulatorStartError
     from cosim.sumo.mapping import RouteError
     from cosim.record import RecordConfigError
     from driveirl.registry import PlannerLoadError
@@ -94,6 +95,9 @@ def main(argv: list[str] | None = None) -> int:
         where = f"{args.scenario}: " if getattr(args, "scenario", None) else ""
         print(f"cosim: error: {where}{err}", file=sys.stderr)
         return 2
+    except SimulatorStartError as err:
+        print(f"cosim: error: {err}", file=sys.stderr)
+        return 1
     except KeyboardInterrupt:
         print("cosim: interrupted", file=sys.stderr)
         return 130

@@ -106,6 +106,10 @@ def write_demand(sc: Scenario, meta: dict, path: Path, ego_length: float, ego_wi
     return path
 
 
+class SimulatorStartError(RuntimeError):
+    """SUMO (or sumo-gui) could not be started; the message is one line."""
+
+
 @dataclass(frozen=True)
 class Surroundings:
     """Raw reads of one step: the ego (as SUMO sees it) and the road users around it."""
@@ -145,7 +149,14 @@ class SumoSim:
             cmd += ["-a", ",".join(str(p) for p in additional)]
         if gui:
             cmd += ["--start", "--quit-on-end", "--delay", "50"]
-        tc.start(cmd)
+        try:
+            if gui or socket:
+                tc.start(cmd, numRetries=10)  # socket TraCI: fail in ~10 s, not retry for a minute
+            else:
+                tc.start(cmd)
+        except Exception as err:  # traci raises FatalTraCIError / OSError; libsumo TraCIException
+            hint = " (sumo-gui needs a display: is DISPLAY set and reachable?)" if gui else ""
+            raise SimulatorStartError(f"{Path(cmd[0]).name} did not start{hint}: {err}") from None
         self._uid: dict[str, int] = {}
         self.names: list[str] = []
 
