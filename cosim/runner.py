@@ -24,9 +24,10 @@ from pathlib import Path
 import numpy as np
 
 from cosim.drivable import outside_distance
+from cosim.ego import step as vehicle_step
+from cosim.ego import track
 from cosim.events import make_events
 from cosim.networks import network_files
-from driveirl.runlog import LOG_VERSION, MODE_EXPERT, MODE_PLANNER, RunLog
 from cosim.scenario import Scenario
 from cosim.sumo.backend import EGO_ID, SumoSim, write_demand
 from cosim.sumo.convert import front_to_centre
@@ -35,8 +36,7 @@ from driveirl.api import EgoState, PlannerInput, PlanResult, Signal
 from driveirl.geometry import box_corners, interpolate_polyline
 from driveirl.registry import make_planner
 from driveirl.routing import RouteProjector
-from cosim.ego import step as vehicle_step
-from cosim.ego import track
+from driveirl.runlog import LOG_VERSION, MODE_EXPERT, MODE_PLANNER, RunLog
 
 EXPERT = "expert"
 PLAN_LOG_H = 81  # plan samples kept per planning step (8 s at 0.1 s)

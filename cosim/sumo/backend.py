@@ -7,8 +7,6 @@ the planner frame (box centre, yaw CCW from +x), see ``convert``.
 from __future__ import annotations
 
 import json
-import math
-import os
 import shutil
 from dataclasses import dataclass
 from pathlib import Path
