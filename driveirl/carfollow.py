@@ -312,8 +312,8 @@ def add_eval_cf_parser(subparsers) -> argparse.ArgumentParser:
     p.add_argument("--planner", default="idm",
                    help="idm | idm_ngsim | constant_speed | driveirl | module:Class (default idm)")
     p.add_argument("--planner-options", default=None, help="planner options as a JSON object")
-    p.add_argument("--split", choices=("all", "train", "val"), default="all",
-                   help="which pairs (split_pairs by pair-id hash; default all)")
+    p.add_argument("--split", choices=("all", "train", "val", "irl-train", "irl-val", "irl-test"), default="all",
+                   help="which pairs: train/val = split_pairs (80/20 by pair-id hash), irl-* = the DriveIRL trainer's 3:1:1 split (default all)")
     p.add_argument("--split-seed", type=int, default=0, help="seed of the split (default 0)")
     p.add_argument("--val-frac", type=float, default=0.2, help="validation fraction (default 0.2)")
     p.add_argument("--limit", type=int, default=None, help="only the first N pairs of the split")

@@ -63,6 +63,7 @@ import numpy as np
 import torch
 import yaml
 
+from driveirl.data.split import split_of
 from driveirl.api import PlannerInput
 from driveirl.features import FeatureConfig, compute_features
 from driveirl.generation import ProposalConfig, generate
@@ -152,12 +153,6 @@ def _cfg_dict(obj) -> dict:
 
 
 # ------------------------------------------------------------------------------ splits
-
-def split_of(scenario_id: str, split_seed: int = 0) -> str:
-    """'train' | 'val' | 'test' (3:1:1) from a hash of the scenario id."""
-    h = int(hashlib.sha256(f"{split_seed}:{scenario_id}".encode()).hexdigest()[:8], 16) % 5
-    return "train" if h < 3 else ("val" if h == 3 else "test")
-
 
 def _u32(s: str) -> int:
     return int(hashlib.sha256(s.encode()).hexdigest()[:8], 16)

@@ -150,3 +150,15 @@ def test_driveirl_data_never_imports_sumo_or_cosim():
             "bad = [m for m in sys.modules if m.split('.')[0] in ('libsumo', 'traci', 'sumolib', 'cosim')]\n"
             "assert not bad, bad\n")
     subprocess.run([sys.executable, "-c", code], check=True)
+
+
+def test_irl_splits_are_the_trainers_and_partition_the_pairs():
+    from driveirl.data.ngsim import load_pairs, select_split
+    from driveirl.train import split_of
+
+    pairs = load_pairs()
+    parts = {s: select_split(pairs, f"irl-{s}") for s in ("train", "val", "test")}
+    ids = [q.pair_id for part in parts.values() for q in part]
+    assert sorted(ids) == sorted(q.pair_id for q in pairs)  # disjoint and complete
+    for s, part in parts.items():
+        assert part and all(split_of(q.pair_id, 0) == s for q in part)

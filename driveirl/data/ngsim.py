@@ -177,13 +177,23 @@ def split_pairs(pairs, seed: int = 0, val_frac: float = 0.2) -> tuple[list[Pair]
     return [q for q in pairs if q.pair_id not in val_ids], [q for q in pairs if q.pair_id in val_ids]
 
 
+IRL_SPLITS = ("irl-train", "irl-val", "irl-test")
+
+
 def select_split(pairs, split: str = "all", seed: int = 0, val_frac: float = 0.2) -> list[Pair]:
-    """'all', 'train' or 'val' of ``pairs`` (see :func:`split_pairs`)."""
+    """'all', 'train' or 'val' of ``pairs`` (see :func:`split_pairs`), or 'irl-train',
+    'irl-val', 'irl-test': the DriveIRL trainer's 3:1:1 split of the pairs
+    (:func:`driveirl.data.split.split_of`, split seed ``seed``), so that a trained model is
+    evaluated on pairs it never trained on."""
     if split == "all":
         return list(pairs)
+    if split in IRL_SPLITS:
+        from driveirl.data.split import split_of
+
+        return [q for q in pairs if split_of(q.pair_id, seed) == split[4:]]
     train, val = split_pairs(pairs, seed=seed, val_frac=val_frac)
     if split == "train":
         return train
     if split == "val":
         return val
-    raise ValueError(f"split must be all, train or val, not '{split}'")
+    raise ValueError(f"split must be all, train, val or one of {', '.join(IRL_SPLITS)}, not '{split}'")
