@@ -1,4 +1,5 @@
-# The config of the SHIPPED checkpoint: train_default.yaml with a reduced window budget (below).
+# The earlier reduced-budget run (shipped until the full train_default.yaml run was timed at
+# 32 min on an idle machine): train_default.yaml on 2,560 evenly spaced train windows.
 # `cosim record scenarios/record/record_default.yaml`) + the vendored NGSIM I-80 pairs.
 name: driveirl_shipped
 seed: 0
