@@ -42,6 +42,9 @@ l2_with_yaw
     ||xy - xy_expert|| + 2.5 * |wrap(yaw - yaw_expert)| [m + 2.5 rad].
 distance_driven
     Sum of the step displacements of the ego centre [m].
+autonomous_distance
+    The same sum over the steps that start in planner mode (ego_mode == MODE_PLANNER): the
+    distance the planner drove, the rest was the expert's takeover recovery.
 
 Paper category scores (each the mean of its boolean checks)
 -----------------------------------------------------------
@@ -349,6 +352,12 @@ def progress(log: RunLog) -> tuple[float, float]:
     return float(s[-1] - s[0]), float(route_distance(log).max())
 
 
+def autonomous_distance(log: RunLog) -> float:
+    """Distance [m] driven over the steps the planner drove (ego_mode MODE_PLANNER at the step's start)."""
+    d = np.linalg.norm(np.diff(np.asarray(log.ego_xy, float), axis=0), axis=1)
+    return float(d[np.asarray(log.ego_mode)[:-1] == MODE_PLANNER].sum())
+
+
 def distance_driven(log: RunLog) -> float:
     """Path length [m]: sum of the ego centre's step displacements."""
     if log.n_steps < 2:
@@ -536,6 +545,7 @@ def compute_metrics(log: RunLog, expert: RunLog | None = None) -> dict:
         "min_gap_m": _f(gap_min),
         # progress details
         "distance_m": distance_driven(log),
+        "autonomous_distance_m": autonomous_distance(log),
         "route_progress_m": route_prog,
         "max_route_deviation_m": route_dev,
         "progress_made": bool(prog_ok),

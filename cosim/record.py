@@ -12,8 +12,8 @@ parameters, and saves every run's ``RunLog`` under the dataset folder (default
                            window count, tag counts, log sha256), totals, config
 
 Configs live in ``scenarios/record/`` (``record_default.yaml``, ``record_tiny.yaml``). A config
-holds the base scenario (traffic mix, network, durations) and a list of families; run i of a
-family draws its variation from ``numpy.random.default_rng([config seed, family index, i])``,
+holds the base scenario (traffic mix, network, durations) and a list of families whose values
+may be distributions (cosim/variation.py); run i of a family draws its variation from ``numpy.random.default_rng([config seed, family index, i])``,
 so the output is deterministic per seed and independent of the number of workers. Runs are
 spread over ``--workers`` spawn processes (libsumo: one SUMO per process). A run whose log and
 spec hash already exist is reused (resumable).
@@ -33,6 +33,8 @@ from pathlib import Path
 
 import numpy as np
 import yaml
+
+from cosim.variation import resolve
 
 DEFAULT_OUT = Path("results/cache/demos/sumo_expert")
 RECORD_FORMAT = 1
@@ -58,25 +60,6 @@ def load_config(path: str | Path) -> dict:
     return cfg
 
 
-def _pick(rng, spec):
-    """A value from a spec: scalar, [lo, hi] range (uniform) or {choice: [...]}."""
-    if isinstance(spec, dict) and "choice" in spec:
-        opts = spec["choice"]
-        return copy.deepcopy(opts[int(rng.integers(len(opts)))])
-    if isinstance(spec, list) and len(spec) == 2 and all(isinstance(x, (int, float)) for x in spec):
-        lo, hi = float(spec[0]), float(spec[1])
-        return round(float(rng.uniform(lo, hi)), 2)
-    return copy.deepcopy(spec)
-
-
-def _resolve(rng, tree):
-    if isinstance(tree, dict) and "choice" not in tree:
-        return {k: _resolve(rng, v) for k, v in tree.items()}
-    if isinstance(tree, list) and not (len(tree) == 2 and all(isinstance(x, (int, float)) for x in tree)):
-        return [_resolve(rng, v) for v in tree]
-    return _pick(rng, tree)
-
-
 def run_specs(cfg: dict) -> list[dict]:
     """Every run of the config: id, family, scenario dict (validated later), meta."""
     from cosim.networks import network_files
@@ -89,14 +72,14 @@ def run_specs(cfg: dict) -> list[dict]:
         for i in range(n):
             rng = np.random.default_rng([int(cfg["seed"]), fi, i])
             sc = copy.deepcopy(base)
-            density = float(_pick(rng, fam.get("density", cfg.get("density", 1.0))))
+            density = float(resolve(fam.get("density", cfg.get("density", 1.0)), rng))
             seed = int(rng.integers(0, 2 ** 31 - 1))
-            ego = _resolve(rng, fam.get("ego", {}))
+            ego = resolve(fam.get("ego", {}), rng)
             sc["ego"] = {**sc.get("ego", {}), **ego}
             sc["name"] = f"{fam['name']}_{i:03d}"
             sc["seed"] = seed
             if "duration_s" in fam:
-                sc["duration_s"] = float(_pick(rng, fam["duration_s"]))
+                sc["duration_s"] = float(resolve(fam["duration_s"], rng))
             flows = [dict(f) for f in sc.get("traffic", {}).get("flows", [])]
             flows += [dict(f) for f in fam.get("extra_flows", [])]
             for f in flows:
@@ -104,10 +87,10 @@ def run_specs(cfg: dict) -> list[dict]:
             traffic = dict(sc.get("traffic", {}))
             traffic["flows"] = flows
             if "pedestrians_per_hour" in fam:
-                pph = float(_pick(rng, fam["pedestrians_per_hour"]))
+                pph = float(resolve(fam["pedestrians_per_hour"], rng))
                 traffic["pedestrians"] = {"enabled": pph > 0, "persons_per_hour": pph}
             sc["traffic"] = traffic
-            sc["events"] = [_resolve(rng, e) for e in fam.get("events", [])]
+            sc["events"] = resolve(fam.get("events", []), rng)
             sc["planner"] = {"name": "expert"}
             sc["outputs"] = {"expert_reference": False}
             bay_stop_s = float(rng.uniform(*cfg["bay_stop_s"]))

@@ -21,7 +21,7 @@ from cosim.runner import EXPERT, RunOutput, expert_reference, simulate
 from cosim.scenario import Scenario
 
 SUMMARY_KEYS = ("safety", "comfort", "progress", "l2_yaw_m", "collision", "tailgate", "min_ttc_s",
-                "distance_m", "nuplan_score")
+                "nuplan_score", "distance_m", "autonomous_distance_m", "takeover_count")
 
 
 def versions() -> dict:
@@ -63,7 +63,7 @@ def run_scenario(sc: Scenario, planner: str, options: dict, out_dir: Path, gui: 
     metrics = compute_metrics(out.log, out.log if planner == EXPERT else expert_log)
     record = {
         "scenario": sc.name, "planner": planner, "planner_options": options, "seed": sc.seed,
-        **metrics,
+        **metrics, **takeover_summary(out.takeovers, metrics),
         "end_reason": out.end_reason, "steps": out.log.n_steps, "sumo_teleports": out.teleports, "events": out.events,
         "planner_info": out.planner_info, **_checkpoint_info(out.planner_info),
         "resolved_scenario": sc.model_dump(mode="json"), "versions": versions(),
@@ -80,6 +80,14 @@ def run_scenario(sc: Scenario, planner: str, options: dict, out_dir: Path, gui: 
     if sc.outputs.report:
         (out_dir / "report.md").write_text(summary_markdown(record))
     return record
+
+
+def takeover_summary(takeovers: list[dict], metrics: dict) -> dict:
+    """The run's takeovers and the distance the planner drove between them."""
+    total, auto = metrics["distance_m"], metrics["autonomous_distance_m"]
+    return {"takeover_count": len(takeovers), "takeovers": takeovers,
+            "autonomous_fraction": auto / total if total > 0 else None,
+            "takeover_reasons": {r: sum(t["reason"] == r for t in takeovers) for r in sorted({t["reason"] for t in takeovers})}}
 
 
 def _fmt(v) -> str:

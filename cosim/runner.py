@@ -7,6 +7,9 @@
    (moveToXY + speed, so traffic behind and beside reacts);
 5. step SUMO and append the step to the run log.
 
+The takeover monitor (cosim/takeover.py) watches every planner-driven step; when it fires, the
+SUMO expert drives the ego for the recovery period, then the planner is re-engaged.
+
 With ``planner == "expert"`` SUMO itself drives the ego as the human-like expert type; that
 run is also the reference for the L2 metric of every other planner on the same scenario/seed.
 """
@@ -26,22 +29,25 @@ import numpy as np
 from cosim.drivable import outside_distance
 from cosim.ego import step as vehicle_step
 from cosim.ego import track
-from cosim.events import make_events
+from cosim.events import EventEngine
 from cosim.networks import network_files
 from cosim.scenario import Scenario
 from cosim.sumo.backend import EGO_ID, SumoSim, write_demand
 from cosim.sumo.convert import front_to_centre
 from cosim.sumo.mapping import build_route, load_net_map, route_edges
+from cosim.takeover import StepSnapshot, TakeoverMonitor
 from driveirl.api import EgoState, PlannerInput, PlanResult, Signal
 from driveirl.geometry import box_corners, interpolate_polyline
 from driveirl.registry import make_planner
 from driveirl.routing import RouteProjector
-from driveirl.runlog import LOG_VERSION, MODE_EXPERT, MODE_PLANNER, RunLog
+from driveirl.runlog import LOG_VERSION, MODE_EXPERT, MODE_PLANNER, PROPOSAL_T_S, RunLog
 
 EXPERT = "expert"
 PLAN_LOG_H = 81  # plan samples kept per planning step (8 s at 0.1 s)
 HISTORY_S = 1.0  # [s] of past ego states and agents given to the planner
 MAX_SIGNALS = 4  # stop lines ahead kept per step
+PROPOSAL_LOG_S = 0.5  # [s] every proposal is logged at planning steps this far apart
+ROUTE_END_M = 8.0  # [m] the run ends this close to the route's end
 
 
 @dataclass
@@ -53,6 +59,7 @@ class RunOutput:
     planner_info: dict = field(default_factory=dict)
     teleports: int = 0  # SUMO teleports during the run (must stay 0: --time-to-teleport -1)
     wall_s: float = 0.0
+    takeovers: list[dict] = field(default_factory=list)  # t_s, x_m, y_m, route_s_m, reason, detail, distance_since_last_m
 
 
 def _signal_state(c: str) -> str:
@@ -94,7 +101,8 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
                        steering=0.0, length=sc.ego.length_m, width=sc.ego.width_m)
         if planner is not None:
             planner.reset(ctx, route)
-        events = make_events(sc.events, sim)
+        events = EventEngine(sc, sim, files.meta, net_map.net)
+        monitor = TakeoverMonitor(sc.takeover, dt) if external else None
         projector = RouteProjector(route)
         hist = collections.deque(maxlen=int(round(HISTORY_S / sc.planner.replan_s)))
         rows = collections.defaultdict(list)
@@ -103,6 +111,11 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
         end_reason = "duration"
         info: dict = {}
         teleports = 0
+        takeovers: list[dict] = []
+        expert_until_k = -1  # the expert drives (takeover recovery) up to this step, then the planner again
+        recovery_steps = int(round(sc.takeover.recovery_s / dt))
+        next_plan_k = 0
+        dist = dist_at_takeover = 0.0
         for k in range(n_steps):
             t = k * dt
             if k > 0:
@@ -110,41 +123,83 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
                     end_reason = "ego_left"
                     break
                 sur = sim.read()
-                if not external:
+                if not external or k <= expert_until_k:  # SUMO drove the last step
                     c = front_to_centre(sur.ego_front_xy, sur.ego_yaw, ego.length)
+                    moved = math.hypot(float(c[0]) - ego.x, float(c[1]) - ego.y)
                     ego = dataclasses.replace(ego, t=t, x=float(c[0]), y=float(c[1]), yaw=sur.ego_yaw,
-                                              v=sur.ego_speed, a=sur.ego_accel)
-            s_ego, _ = projector.update(np.array([ego.x, ego.y]))
-            if s_ego > route.s[-1] - 8.0:
+                                              v=sur.ego_speed, a=sur.ego_accel, steering=0.0)
+                    dist += moved
+            s_ego, lat = projector.update(np.array([ego.x, ego.y]))
+            if s_ego > route.s[-1] - ROUTE_END_M:
                 end_reason = "route_end"
                 break
-            for ev in events:
-                ev.update(t, ego)
-            status = ""
+            events.update(t, ego, s_ego)
             signals = _signals_ahead(sim, route, s_ego, ego.length)
-            if external and k % replan_every == 0:
+            offroad = outside_distance(box_corners(np.array([ego.x, ego.y]), np.array(ego.yaw), ego.length, ego.width),
+                                       net_map.seg_a, net_map.seg_b, net_map.seg_half_width)
+            driving = external and k >= expert_until_k
+            if external and k == expert_until_k:  # recovery over: re-engage
+                sim.take_from_expert()
+                monitor.reset()
+                next_plan_k = k
+            status, error, ms = "", None, math.nan
+            if driving and k >= next_plan_k:
+                next_plan_k = k + replan_every
                 inp = PlannerInput(step=k, t=t, ego=ego, agents=sur.agents,
                                    map=dataclasses.replace(ctx, signals=tuple(signals)), route=route,
                                    ego_history=tuple(h[0] for h in hist), agents_history=tuple(h[1] for h in hist))
                 tp = time.perf_counter()
-                plan = planner.plan(inp)
-                plan_ms.append((time.perf_counter() - tp) * 1e3)
-                status = plan.status.value if hasattr(plan.status, "value") else str(plan.status)
+                try:
+                    plan = planner.plan(inp)
+                    error = None if _valid_plan(plan) else "the planner returned no usable trajectory"
+                except Exception as err:  # a takeover, unless the rule is off
+                    if not (sc.takeover.enabled and sc.takeover.planner_error):
+                        raise
+                    plan, error = None, f"{type(err).__name__}: {err}"
+                ms = (time.perf_counter() - tp) * 1e3
+                plan_ms.append(ms)
                 hist.append((ego, sur.agents))
-                if plan.info:
-                    info = {key: v for key, v in plan.info.items()
-                            if isinstance(v, (bool, str, int)) or (isinstance(v, float) and math.isfinite(v))}
-            _append(rows, sim, ego, sur.agents, signals, net_map, route, s_ego, plan if status else None,
-                    plan_ms[-1] if status else math.nan, status, external)
-            if external:
+                if error is None:
+                    status = plan.status.value if hasattr(plan.status, "value") else str(plan.status)
+                    if plan.info:
+                        info = {key: v for key, v in plan.info.items()
+                                if isinstance(v, (bool, str, int)) or (isinstance(v, float) and math.isfinite(v))}
+                else:
+                    status = "error"
+            if driving:
+                why = monitor.check(StepSnapshot(
+                    t=t, ego=ego, agents=sur.agents, route_s=s_ego, route_deviation_m=abs(lat), offroad_m=offroad,
+                    signals=tuple(signals), at_route_end=s_ego > route.s[-1] - ROUTE_END_M - 20.0,
+                    plan_status=status or None, plan_ms=ms if status else None, planner_error=error))
+                if why is not None:
+                    takeovers.append({"t_s": round(t, 3), "x_m": round(ego.x, 2), "y_m": round(ego.y, 2),
+                                      "route_s_m": round(s_ego, 2), "reason": why[0], "detail": why[1],
+                                      "distance_since_last_m": round(dist - dist_at_takeover, 2)})
+                    dist_at_takeover = dist
+                    expert_until_k = k + recovery_steps
+                    sim.hand_to_expert()
+                    driving = False
+            logged_plan = plan if status and error is None else None
+            _append(rows, sim, ego, sur.agents, signals, offroad, route, s_ego, logged_plan, ms, status,
+                    MODE_PLANNER if driving else MODE_EXPERT)
+            if logged_plan is not None and logged_plan.proposals_xy is not None and k % max(1, int(round(PROPOSAL_LOG_S / dt))) == 0:
+                _append_proposals(rows, k, logged_plan)
+            if driving:
                 a_cmd, steer = track(ego, plan.trajectory)
-                ego = vehicle_step(ego, a_cmd, steer, dt)
+                new = vehicle_step(ego, a_cmd, steer, dt)
+                dist += math.hypot(new.x - ego.x, new.y - ego.y)
+                ego = new
                 sim.move_ego(ego)
             sim.step()
             teleports += sim.tc.simulation.getStartingTeleportNumber()
         log = _to_log(rows, dt, ego, route, sim.names, sc.network)
-    return RunOutput(log=log, end_reason=end_reason, events=[dict(e.record) for e in events],
-                     plan_ms=plan_ms, planner_info=info, teleports=teleports, wall_s=time.perf_counter() - wall0)
+    return RunOutput(log=log, end_reason=end_reason, events=events.records, plan_ms=plan_ms, planner_info=info,
+                     teleports=teleports, wall_s=time.perf_counter() - wall0, takeovers=takeovers)
+
+
+def _valid_plan(plan) -> bool:
+    tr = getattr(plan, "trajectory", None)
+    return tr is not None and len(tr.t) >= 2 and bool(np.isfinite(tr.x).all() and np.isfinite(tr.y).all())
 
 
 def _signals_ahead(sim: SumoSim, route, s_ego: float, ego_length: float) -> list[Signal]:
@@ -158,12 +213,11 @@ def _signals_ahead(sim: SumoSim, route, s_ego: float, ego_length: float) -> list
     return out
 
 
-def _append(rows, sim: SumoSim, ego: EgoState, agents, signals, net_map, route, s_ego, plan, ms, status, external):
-    corners = box_corners(np.array([ego.x, ego.y]), np.array(ego.yaw), ego.length, ego.width)
+def _append(rows, sim: SumoSim, ego: EgoState, agents, signals, offroad, route, s_ego, plan, ms, status, mode):
     rows["t"].append(ego.t)
     rows["ego"].append((ego.x, ego.y, ego.yaw, ego.v, ego.a, ego.steering))
-    rows["mode"].append(MODE_PLANNER if external else MODE_EXPERT)
-    rows["offroad"].append(outside_distance(corners, net_map.seg_a, net_map.seg_b, net_map.seg_half_width))
+    rows["mode"].append(mode)
+    rows["offroad"].append(offroad)
     rows["limit"].append(float(np.interp(s_ego, route.s, route.speed_limit)))
     rows["uid"].append([sim.uid(i) if v else -1 for i, v in zip(agents.ids, agents.valid)])
     for key in ("kind", "xy", "yaw", "v", "a", "length", "width", "valid", "lane", "lane_s"):
@@ -181,6 +235,26 @@ def _append(rows, sim: SumoSim, ego: EgoState, agents, signals, net_map, route, 
     rows["plan_xy"].append(pxy)
     rows["plan_ms"].append(ms)
     rows["plan_status"].append(status)
+
+
+def _append_proposals(rows, k: int, plan: PlanResult) -> None:
+    """Every proposal of this planning step at PROPOSAL_T_S resolution (for replays)."""
+    p = np.asarray(plan.proposals_xy, np.float32)
+    stride = max(1, int(round(PROPOSAL_T_S / float(plan.trajectory.t[1] - plan.trajectory.t[0]))))
+    rows["prop_step"].append(k)
+    rows["prop_xy"].append(p[:, ::stride])
+    safe = plan.safe_mask if plan.safe_mask is not None else np.ones(len(p), bool)
+    rows["prop_safe"].append(np.asarray(safe, bool))
+    rows["prop_chosen"].append(int(plan.chosen))
+
+
+def _stack_padded(items: list[np.ndarray], fill) -> np.ndarray:
+    """Stack arrays whose first dimension differs, padding it with ``fill``."""
+    n = max(len(x) for x in items)
+    out = np.full((len(items), n) + items[0].shape[1:], fill, dtype=items[0].dtype)
+    for i, x in enumerate(items):
+        out[i, :len(x)] = x
+    return out
 
 
 def _to_log(rows, dt, ego: EgoState, route, names, network: str) -> RunLog:
@@ -201,7 +275,17 @@ def _to_log(rows, dt, ego: EgoState, route, names, network: str) -> RunLog:
         route_xy=route.centerline, route_s=route.s, route_speed_limit=route.speed_limit,
         route_lane_ids=np.asarray(route.lane_ids, dtype=str), plan_xy=np.asarray(rows["plan_xy"], float),
         plan_ms=np.asarray(rows["plan_ms"], float), plan_status=np.asarray(rows["plan_status"], dtype=str),
+        **_proposal_fields(rows),
     )
+
+
+def _proposal_fields(rows) -> dict:
+    if not rows["prop_step"]:
+        return {}
+    return dict(proposal_step=np.asarray(rows["prop_step"], np.int32),
+                proposals_xy=_stack_padded(rows["prop_xy"], np.nan),
+                proposals_safe=_stack_padded(rows["prop_safe"], False),
+                proposals_chosen=np.asarray(rows["prop_chosen"], np.int32))
 
 
 def expert_cache_key(sc: Scenario) -> str:

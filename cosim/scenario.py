@@ -11,6 +11,8 @@ from typing import Annotated, Literal, Union
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
+from cosim.variation import VariationError, resolve, variant_rng
+
 
 class ScenarioError(ValueError):
     """Bad scenario input; ``str(e)`` is a one-line message for the user."""
@@ -84,19 +86,62 @@ class Traffic(_Model):
     pedestrians: Pedestrians = Pedestrians(enabled=False)
 
 
+# ---- events: trigger x action ---------------------------------------------------------------
+# An event fires its action once, the first step its trigger holds. Targets name the vehicle an
+# action or trigger refers to: "lead" (the vehicle ahead of the ego in its lane at that moment)
+# or the id of an earlier event whose action put an actor on the road (cut_in, spawn_vehicle,
+# pull_out). Times are seconds after the ego enters.
+
 class TimeTrigger(_Model):
-    at_s: float = Field(ge=0.0, description="[s] after the ego enters")
+    type: Literal["time"] = "time"
+    at_s: float = Field(0.0, ge=0.0, description="[s] after the ego enters")
 
 
 class GapTrigger(_Model):
-    gap_m: float = Field(gt=0.0, description="[m] ego front to the actor's rear, along the lane")
+    type: Literal["gap"] = "gap"
+    gap_m: float = Field(gt=0.0, description="[m] ego front bumper to the target's rear, along the ego heading")
+    target: str = Field("lead", description="lead or an event id")
+
+
+class TTCTrigger(_Model):
+    type: Literal["ttc"] = "ttc"
+    ttc_s: float = Field(gt=0.0, description="[s] gap / closing speed to the target, while closing")
+    target: str = Field("lead", description="lead or an event id")
+
+
+class PositionTrigger(_Model):
+    """The ego reaches a route position, or comes within ``radius_m`` of a point."""
+
+    type: Literal["position"] = "position"
+    route_s_m: float | None = Field(None, ge=0.0, description="[m] ego centre's arc length along its route")
+    xy: tuple[float, float] | None = Field(None, description="[m] map point (network frame)")
+    radius_m: float = Field(10.0, gt=0.0, description="[m] with xy")
+
+    @model_validator(mode="after")
+    def _one(self):
+        if (self.route_s_m is None) == (self.xy is None):
+            raise ValueError("give exactly one of route_s_m or xy")
+        return self
+
+
+class AfterTrigger(_Model):
+    """Chains events: fires ``delay_s`` after another event's action started (or finished)."""
+
+    type: Literal["after"] = "after"
+    event: str = Field(description="id of an earlier event")
+    on: Literal["start", "done"] = "start"
+    delay_s: float = Field(0.0, ge=0.0, description="[s]")
+
+
+Trigger = Annotated[Union[TimeTrigger, GapTrigger, TTCTrigger, PositionTrigger, AfterTrigger],
+                    Field(discriminator="type")]
 
 
 class CutIn(_Model):
-    """A vehicle in the adjacent lane cuts in ahead of the ego.
+    """A vehicle appears in the adjacent lane and cuts in ahead of the ego.
 
-    It is spawned beside/ahead of the ego, holds ego speed + ``rel_speed_mps`` and starts its
-    lane change when the gap it will have on arrival in the ego lane equals ``gap_m``.
+    It holds ego speed + ``rel_speed_mps`` and starts its lane change when the gap it will have
+    on arrival in the ego lane equals ``gap_m``.
     """
 
     type: Literal["cut_in"]
@@ -104,24 +149,100 @@ class CutIn(_Model):
     gap_m: float = Field(8.0, gt=0.0, le=60.0, description="[m] gap ahead of the ego when the cutter is in the ego lane")
     rel_speed_mps: float = Field(-2.0, ge=-10.0, le=10.0, description="[m/s] cutter speed minus ego speed")
     lateral_duration_s: float = Field(2.0, ge=0.5, le=6.0, description="[s] time to cross into the ego lane")
-    start_s: float = Field(2.0, ge=0.0, description="[s] after ego entry the cutter appears")
     approach_s: float = Field(3.0, ge=0.0, description="[s] nominal time between appearing and starting the change")
     hold_s: float = Field(3.0, ge=0.0, description="[s] the cutter keeps its speed after the change, then drives freely")
 
 
-class HardBrake(_Model):
-    """The vehicle ahead of the ego brakes hard (to a stop, or to ``target_speed_mps``)."""
+class SpawnVehicle(_Model):
+    """Put a vehicle on the ego's edge; it holds ``speed_mps`` until another action takes it
+    (or ``hold_s`` ends), then drives as a reactive SUMO driver."""
 
-    type: Literal["hard_brake"]
+    type: Literal["spawn_vehicle"]
+    lane: Literal["ego", "left", "right"] = "ego"
+    gap_m: float = Field(25.0, gt=0.0, description="[m] ahead of the ego front bumper to the vehicle's rear")
+    speed_mps: float | None = Field(None, ge=0.0, description="[m/s] (default: the ego's speed)")
+    hold_s: float | None = Field(None, ge=0.0, description="[s] (default: until another action takes it)")
+
+
+class Brake(_Model):
+    """The target brakes at ``decel_mps2`` to ``target_speed_mps``, holds ``hold_s``, then drives freely."""
+
+    type: Literal["brake"]
+    target: str = Field("lead", description="lead or an event id")
     decel_mps2: float = Field(6.0, gt=0.0, le=9.0, description="[m/s^2]")
-    trigger: Union[TimeTrigger, GapTrigger] = TimeTrigger(at_s=8.0)
-    lead_gap_m: float = Field(25.0, gt=0.0, description="[m] a lead is spawned this far ahead of the ego at entry")
-    lead_speed_mps: float | None = Field(None, ge=0.0, description="[m/s] lead cruise speed (default: ego's initial speed)")
     target_speed_mps: float = Field(0.0, ge=0.0)
-    hold_s: float = Field(4.0, ge=0.0, description="[s] stays at the target speed, then drives freely")
+    hold_s: float = Field(4.0, ge=0.0, description="[s] at the target speed")
 
 
-Event = Annotated[Union[CutIn, HardBrake], Field(discriminator="type")]
+class Stop(_Model):
+    """The target stops in its lane (a double-parked vehicle, a breakdown) for ``duration_s``
+    (default: for the rest of the run)."""
+
+    type: Literal["stop"]
+    target: str = Field("lead", description="lead or an event id")
+    decel_mps2: float = Field(3.0, gt=0.0, le=9.0, description="[m/s^2]")
+    duration_s: float | None = Field(None, ge=0.0, description="[s] stopped (default: for good)")
+
+
+class PullOut(_Model):
+    """A vehicle parked in a bay (placed there when the ego enters) pulls out into traffic."""
+
+    type: Literal["pull_out"]
+    bay: str = Field(description="parkingArea id of the network (network.yaml bays)")
+
+
+class SpawnPedestrian(_Model):
+    """A pedestrian starts walking a pedestrian route of the network (over a crosswalk)."""
+
+    type: Literal["spawn_pedestrian"]
+    route: str = Field(description="pedestrian route of network.yaml (pedestrian_routes)")
+    speed_mps: float = Field(1.3, gt=0.0, le=4.0, description="[m/s] walking speed")
+    count: int = Field(1, ge=1, le=20, description="pedestrians, 1 s apart")
+
+
+class SwitchSignal(_Model):
+    """Force the ego's approach of a signal to a state for ``duration_s``, then resume its program."""
+
+    type: Literal["switch_signal"]
+    tls: str = Field("next", description="traffic light id, or next (the next one on the ego's route)")
+    state: Literal["red", "yellow", "green"] = "red"
+    duration_s: float = Field(10.0, gt=0.0, description="[s] including the yellow")
+    yellow_s: float = Field(3.0, ge=0.0, description="[s] of yellow first when switching green to red")
+
+
+Action = Annotated[Union[CutIn, SpawnVehicle, Brake, Stop, PullOut, SpawnPedestrian, SwitchSignal],
+                   Field(discriminator="type")]
+ACTOR_ACTIONS = ("cut_in", "spawn_vehicle", "pull_out")  # actions that put an actor on the road
+
+
+class Event(_Model):
+    id: str | None = Field(None, description="name for targets and after-triggers (default e<index>)")
+    trigger: Trigger = TimeTrigger()
+    action: Action
+
+
+class Takeover(_Model):
+    """The safety-driver model (cosim/takeover.py, docs/takeover.md): each rule, its threshold.
+
+    A threshold of 0 (or false) switches its rule off. On a takeover the expert drives the ego for
+    ``recovery_s``, then the planner is re-engaged.
+    """
+
+    enabled: bool = True
+    collision: bool = Field(True, description="the ego hits a road user ahead of it (at fault)")
+    ttc_s: float = Field(1.0, ge=0.0, description="[s] constant-velocity TTC below this (the metrics' TTC)")
+    min_gap_m: float = Field(1.0, ge=0.0, description="[m] bumper gap to the road user ahead below this while moving")
+    max_offroad_m: float = Field(0.3, ge=0.0, description="[m] the ego box leaves the drivable area by more")
+    max_route_deviation_m: float = Field(4.0, ge=0.0, description="[m] the ego centre strays this far from its route")
+    red_light: bool = Field(True, description="the ego's front crosses a red stop line")
+    stall_s: float = Field(10.0, ge=0.0, description="[s] stopped this long while the way ahead is clear")
+    stall_clear_m: float = Field(30.0, gt=0.0, description="[m] clear = no road user and no red/yellow stop line this close ahead")
+    max_decel_mps2: float = Field(5.0, ge=0.0, description="[m/s^2] braking harder than this ...")
+    hard_brake_s: float = Field(0.3, ge=0.0, description="[s] ... for at least this long")
+    planner_timeout_ms: float = Field(1000.0, ge=0.0, description="[ms] a plan call slower than this (wall time: machine-dependent)")
+    no_safe_proposal: bool = Field(True, description="the planner found no safe proposal (status safety_fallback)")
+    planner_error: bool = Field(True, description="the planner raised or returned no plan")
+    recovery_s: float = Field(5.0, gt=0.0, description="[s] the expert drives after a takeover")
 
 
 class PlannerSpec(_Model):
@@ -147,6 +268,7 @@ class Scenario(_Model):
     ego: EgoSpec
     traffic: Traffic = Traffic()
     events: list[Event] = []
+    takeover: Takeover = Takeover()
     planner: PlannerSpec = PlannerSpec()
     outputs: Outputs = Outputs()
 
@@ -157,11 +279,41 @@ class Scenario(_Model):
             raise ValueError("planner.replan_s must be a multiple of step_s")
         return self
 
+    def event_ids(self) -> list[str]:
+        return [e.id or f"e{i}" for i, e in enumerate(self.events)]
+
+    @model_validator(mode="after")
+    def _event_references(self):
+        ids = self.event_ids()
+        for i, (eid, ev) in enumerate(zip(ids, self.events)):
+            if eid in ids[:i]:
+                raise ValueError(f"events.{i}.id: '{eid}' is used twice")
+            earlier = dict(zip(ids[:i], self.events[:i]))
+            if isinstance(ev.trigger, AfterTrigger) and ev.trigger.event not in earlier:
+                raise ValueError(f"events.{i}.trigger.event: '{ev.trigger.event}' is not an earlier event id")
+            for where, obj in (("trigger", ev.trigger), ("action", ev.action)):
+                target = getattr(obj, "target", "lead")
+                if target != "lead" and (target not in earlier or earlier[target].action.type not in ACTOR_ACTIONS):
+                    raise ValueError(f"events.{i}.{where}.target: expected lead or the id of an earlier "
+                                     f"{'/'.join(ACTOR_ACTIONS)} event, got '{target}'")
+        return self
+
+
+_DISCRIMINATOR_TAGS = {"time", "gap", "ttc", "position", "after", "cut_in", "spawn_vehicle", "brake", "stop",
+                       "pull_out", "spawn_pedestrian", "switch_signal"}
+
 
 def _format_error(path: Path, err: ValidationError) -> str:
     e = err.errors()[0]
-    loc = ".".join(str(p) for p in e["loc"] if not isinstance(p, str) or p not in ("cut_in", "hard_brake"))
+    tags = {"function-after[_event_references(), Scenario]"} | _DISCRIMINATOR_TAGS
+    loc = ".".join(str(p) for p in e["loc"] if not isinstance(p, str) or p not in tags)
     msg = e["msg"]
+    if e["type"] == "value_error" and msg.startswith("Value error, "):
+        msg = msg[len("Value error, "):]
+        head, sep, rest = msg.partition(": ")
+        if sep and " " not in head:  # a model validator's "path: problem"
+            loc = ".".join(p for p in (loc, head) if p)
+            msg = rest
     if e["type"] == "extra_forbidden":
         msg = "unknown key"
     elif e["type"] == "missing":
@@ -179,8 +331,15 @@ def parse_scenario(data: dict, source: str | Path = "<scenario>") -> Scenario:
         raise ScenarioError(_format_error(Path(source), err)) from None
 
 
-def load_scenario(path: str | Path, overrides: dict | None = None) -> Scenario:
-    """Read and validate a scenario YAML; ``overrides`` are merged into the top level first."""
+def load_scenario(path: str | Path, overrides: dict | None = None, variant: int | None = None,
+                  suite_seed: int = 0) -> Scenario:
+    """Read and validate a scenario YAML.
+
+    Randomizable parameters (cosim/variation.py) take their defaults, or with ``variant`` the
+    draws of that variant (seeded by the scenario name, ``suite_seed`` and ``variant``; a
+    constant ``seed`` becomes seed + variant so that SUMO's randomness varies too).
+    ``overrides`` are merged into the top level last.
+    """
     path = Path(path)
     try:
         data = yaml.safe_load(path.read_text())
@@ -188,8 +347,18 @@ def load_scenario(path: str | Path, overrides: dict | None = None) -> Scenario:
         raise ScenarioError(f"{path}: file not found") from None
     except yaml.YAMLError as err:
         raise ScenarioError(f"{path}: not valid YAML: {str(err).splitlines()[0]}") from None
-    if isinstance(data, dict) and overrides:
-        data = _deep_merge(data, overrides)
+    if isinstance(data, dict):
+        try:
+            if variant is None:
+                data = resolve(data)
+            else:
+                data = resolve(data, variant_rng(str(data.get("name", path.stem)), variant, suite_seed))
+                if isinstance(data.get("seed", 0), int):
+                    data["seed"] = data.get("seed", 0) + int(variant)
+        except VariationError as err:
+            raise ScenarioError(f"{path}: {err}") from None
+        if overrides:
+            data = _deep_merge(data, overrides)
     return parse_scenario(data, path)
 
 

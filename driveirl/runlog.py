@@ -6,12 +6,14 @@ one compressed ``log.npz``; ``RunLog.load`` reads it back exactly.
 """
 from __future__ import annotations
 
-from dataclasses import dataclass, fields
+from dataclasses import MISSING, dataclass, field, fields
 from pathlib import Path
 
 import numpy as np
 
-LOG_VERSION = 2  # bump when fields change: cached logs of other versions are not reused
+LOG_VERSION = 2  # bump when fields change meaning: cached logs of other versions are not reused
+# (fields added with a default are backward compatible: older files load with the default)
+PROPOSAL_T_S = 1.0  # [s] time resolution of the logged proposals (0, 1, .. 8 s)
 
 # ego_mode values
 MODE_PLANNER = 0  # the planner under test drives
@@ -55,6 +57,11 @@ class RunLog:
     plan_xy: np.ndarray  # (T, H, 2) [m] the plan made at this step (nan rows on non-planning steps)
     plan_ms: np.ndarray  # (T,) [ms] planner wall time, nan on non-planning steps
     plan_status: np.ndarray  # (T,) str, '' on non-planning steps
+    # every proposal of some planning steps (for replays), planners that rank proposals only
+    proposal_step: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int32))  # (K,) log step index
+    proposals_xy: np.ndarray = field(default_factory=lambda: np.zeros((0, 0, 0, 2), np.float32))  # (K, P, H1, 2) [m], nan-padded, PROPOSAL_T_S apart
+    proposals_safe: np.ndarray = field(default_factory=lambda: np.zeros((0, 0), bool))  # (K, P) passed the safety filter
+    proposals_chosen: np.ndarray = field(default_factory=lambda: np.zeros(0, np.int32))  # (K,) index of the chosen one, -1 none
 
     @property
     def n_steps(self) -> int:
@@ -69,6 +76,8 @@ class RunLog:
         with np.load(path, allow_pickle=False) as z:
             kw = {}
             for f in fields(RunLog):
+                if f.name not in z.files and f.default_factory is not MISSING:
+                    continue  # an optional field this older file lacks
                 v = z[f.name]
                 if f.name in ("dt", "ego_length", "ego_width"):
                     v = float(v)

@@ -39,10 +39,12 @@ traffic:
       car_following: {model: Krauss, accel: 1.2, decel: 4.0, sigma: 0.3, tau: 1.2, minGap: 3.0, speedFactor: 0.9, speedDev: 0.05}
   pedestrians: {enabled: true, persons_per_hour: 200}
 events:
-  - type: cut_in
-    side: left
-    gap_m: 8.0             # [m] gap ahead of the ego once the cutter is in the ego lane
-    rel_speed_mps: -2.0    # [m/s] cutter slower than the ego
-    lateral_duration_s: 2.0
-    start_s: 2.0
+  - id: cutter
+    trigger: {type: time, at_s: 2.0}      # the cutter appears beside the ego
+    action:
+      type: cut_in
+      side: {choice: [left, right], default: left}
+      gap_m: {uniform: [3.0, 20.0], default: 8.0}              # [m] gap ahead of the ego once in its lane
+      rel_speed_mps: {uniform: [-4.0, 1.0], default: -2.0}     # [m/s] cutter minus ego speed
+      lateral_duration_s: {uniform: [1.0, 4.0], default: 2.0}  # [s] to cross into the ego lane
 planner: {name: driveirl}   # the shipped trained checkpoint; try --planner idm

@@ -27,9 +27,9 @@ traffic:
       car_following: {model: Krauss, accel: 3.0, decel: 4.5, sigma: 0.6, tau: 0.9, minGap: 2.0, speedFactor: 1.05}
   pedestrians: {enabled: true, persons_per_hour: 150}
 events:
-  - type: hard_brake
-    decel_mps2: 6.0        # [m/s^2], up to 9
-    trigger: {at_s: 6.0}   # or {gap_m: 15}
-    lead_gap_m: 22.0
-    lead_speed_mps: 12.0
+  - id: lead                                      # a lead cruising ahead of the ego from its entry
+    trigger: {type: time, at_s: 0.0}
+    action: {type: spawn_vehicle, lane: ego, gap_m: {uniform: [15.0, 30.0], default: 22.0}, speed_mps: 12.0}
+  - trigger: {type: time, at_s: {uniform: [4.0, 10.0], default: 6.0}}   # ... then brakes hard (or {type: gap, gap_m: 15, target: lead})
+    action: {type: brake, target: lead, decel_mps2: {uniform: [3.0, 8.0], default: 6.0}, target_speed_mps: 0.0, hold_s: 4.0}
 planner: {name: driveirl}   # the shipped trained checkpoint; try --planner idm

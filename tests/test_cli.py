@@ -26,8 +26,11 @@ ego: {route: main, start_lane: 1}
 @pytest.mark.parametrize("text, needle", [
     (BASE + "bogus: 1\n", "field 'bogus': unknown key"),
     (BASE.replace("duration_s: 2", "duration_s: -1"), "field 'duration_s'"),
-    (BASE + "events: [{type: cut_in, gap_m: 'far'}]\n", "field 'events.0.gap_m'"),
-    (BASE + "events: [{type: teleport}]\n", "field 'events.0'"),
+    (BASE + "events: [{action: {type: cut_in, gap_m: 'far'}}]\n", "field 'events.0.action.gap_m'"),
+    (BASE + "events: [{action: {type: teleport}}]\n", "field 'events.0.action'"),
+    (BASE + "events: [{action: {type: brake, target: nobody}}]\n", "field 'events.0.action.target'"),
+    (BASE + "events: [{trigger: {type: after, event: x}, action: {type: stop}}]\n", "field 'events.0.trigger.event'"),
+    (BASE + "events: [{action: {type: cut_in, gap_m: {uniform: [9, 3]}}}]\n", "field 'events.0.action.gap_m.uniform'"),
     (BASE.replace("route: main", "route: nowhere"), "unknown route 'nowhere'"),
     (BASE.replace("start_lane: 1", "start_lane: 7"), "has no lane 7"),
     ("name: [unclosed\n", "not valid YAML"),

@@ -20,6 +20,11 @@ STRAIGHT = dict(
 )
 
 
+def _lead_brakes(gap_m: float, at_s: float, decel: float) -> list[dict]:
+    return [dict(id="lead", action=dict(type="spawn_vehicle", gap_m=gap_m)),
+            dict(trigger=dict(type="time", at_s=at_s), action=dict(type="brake", target="lead", decel_mps2=decel))]
+
+
 def _follower_speed(log, lane_y_tol=1.0):
     """Speed (T,) of the nearest vehicle behind the ego in its lane (nan where none)."""
     rel = log.agents_xy - log.ego_xy[:, None, :]
@@ -48,7 +53,7 @@ def test_follower_brakes_when_the_ego_brakes():
 
 
 def test_constant_speed_into_a_braking_lead_collides():
-    d = dict(STRAIGHT, events=[dict(type="hard_brake", decel_mps2=6.0, trigger=dict(at_s=2.0), lead_gap_m=15.0)])
+    d = dict(STRAIGHT, events=_lead_brakes(gap_m=15.0, at_s=2.0, decel=6.0))
     out = simulate(parse_scenario(d), "constant_speed", {})
     m = compute_metrics(out.log, None)
     assert m["collision"] and m["safety"] < 1.0
@@ -56,9 +61,9 @@ def test_constant_speed_into_a_braking_lead_collides():
 
 
 def test_hard_brake_reaches_the_requested_deceleration():
-    d = dict(STRAIGHT, events=[dict(type="hard_brake", decel_mps2=6.0, trigger=dict(at_s=3.0), lead_gap_m=25.0)])
+    d = dict(STRAIGHT, events=_lead_brakes(gap_m=25.0, at_s=3.0, decel=6.0))
     out = simulate(parse_scenario(d), "idm", {})
-    rec = out.events[0]
+    rec = out.events[1]
     assert rec["phase"] in ("holding", "done")
     log = out.log
     uid = list(log.agent_names).index(rec["actor"])
@@ -73,7 +78,7 @@ def test_cut_in_ends_in_the_ego_lane_at_the_requested_gap():
     out = simulate(sc, "idm", {})
     rec = out.events[0]
     assert rec["phase"] in ("holding", "done"), rec
-    assert rec["gap_in_lane_m"] == pytest.approx(sc.events[0].gap_m, abs=1.0)
+    assert rec["gap_in_lane_m"] == pytest.approx(sc.events[0].action.gap_m, abs=1.0)
 
 
 def test_same_seed_gives_identical_metrics(tmp_path):
@@ -85,9 +90,17 @@ def test_same_seed_gives_identical_metrics(tmp_path):
     assert a["l2_yaw_m"] is not None
 
 
-def test_user_planner_errors_surface():
+def test_user_planner_errors_surface_without_the_takeover_rule():
     with pytest.raises(RuntimeError, match="planner exploded"):
-        simulate(parse_scenario(STRAIGHT), "tests.planners:Broken", {})
+        simulate(parse_scenario(dict(STRAIGHT, takeover=dict(planner_error=False))), "tests.planners:Broken", {})
+
+
+def test_a_raising_planner_is_taken_over_and_the_expert_drives():
+    out = simulate(parse_scenario(dict(STRAIGHT, duration_s=8.0, takeover=dict(recovery_s=3.0))), "tests.planners:Broken", {})
+    reasons = [t["reason"] for t in out.takeovers]
+    assert reasons and set(reasons) == {"planner_error"} and "planner exploded" in out.takeovers[0]["detail"]
+    assert [t["t_s"] for t in out.takeovers] == [0.0, 3.0, 6.0]  # re-engaged after each recovery, fails again
+    assert (out.log.ego_mode == 1).all() and out.log.ego_v[-1] > 5.0  # the expert kept driving
 
 
 def test_socket_traci_matches_libsumo():

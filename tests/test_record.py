@@ -23,8 +23,8 @@ def test_run_specs_deterministic_and_varied():
     assert len({s["scenario"]["seed"] for s in a}) == len(a)
     routes = {json.dumps(s["scenario"]["ego"]["route"]) for s in a}
     assert len(routes) >= 10
-    kinds = {e["type"] for s in a for e in s["scenario"]["events"]}
-    assert kinds == {"cut_in", "hard_brake"}
+    kinds = {e["action"]["type"] for s in a for e in s["scenario"]["events"]}
+    assert kinds == {"cut_in", "spawn_vehicle", "brake"}
 
 
 def test_tiny_recording(tmp_path):

@@ -55,7 +55,7 @@ def _attrs(d: dict) -> str:
     return " ".join(f"{k}={quoteattr(str(v))}" for k, v in d.items() if v is not None)
 
 
-def _walk_ends(net, edges: list[str]) -> tuple[float, float]:
+def walk_ends(net, edges: list[str]) -> tuple[float, float]:
     """Depart/arrival positions [m] near the junction where a two-edge walk crosses, so that
     pedestrians appear shortly before the crosswalk instead of walking a whole block first."""
     a, b = net.getEdge(edges[0]), net.getEdge(edges[-1])
@@ -95,7 +95,7 @@ def write_demand(sc: Scenario, meta: dict, path: Path, ego_length: float, ego_wi
     if ped.enabled and ped.persons_per_hour > 0:
         for name, spec in sorted(meta.get("pedestrian_routes", {}).items()):
             edges = spec["edges"] if isinstance(spec, dict) else spec
-            depart, arrive = _walk_ends(net, edges) if net is not None and len(edges) == 2 else (None, None)
+            depart, arrive = walk_ends(net, edges) if net is not None and len(edges) == 2 else (None, None)
             lines.append(f"  <personFlow {_attrs(dict(id=name, begin=0, end=end, personsPerHour=ped.persons_per_hour, departPos=depart))}>")
             lines.append(f"    <walk {_attrs(dict(edges=' '.join(edges), arrivalPos=arrive))}/>")
             lines.append("  </personFlow>")
@@ -215,10 +215,16 @@ class SumoSim:
         self.tc.vehicle.moveToXY(EGO_ID, "", -1, fx, fy, yaw_to_angle(state.yaw), 3)
         self.tc.vehicle.setPreviousSpeed(EGO_ID, max(state.v, 0.0), state.a)
 
-    def hand_to_expert(self, speed: float) -> None:
-        """Return the ego to SUMO's expert driver model (takeover or expert run)."""
+    def hand_to_expert(self) -> None:
+        """SUMO's expert driver model drives the ego from the next step (takeover recovery)."""
         self.tc.vehicle.setSpeedMode(EGO_ID, 31)
         self.tc.vehicle.setSpeed(EGO_ID, -1)
+        self.tc.vehicle.setColor(EGO_ID, (0, 0, 255, 255))
+
+    def take_from_expert(self) -> None:
+        """The planner drives the ego again (placed by move_ego each step)."""
+        self.tc.vehicle.setSpeedMode(EGO_ID, 0)
+        self.tc.vehicle.setColor(EGO_ID, (255, 0, 0, 255))
 
     def next_signals(self) -> list[tuple[str, float, str]]:
         """(tls id, distance from the ego's front [m], state char) of the signals ahead on its route."""

@@ -55,5 +55,6 @@ families:
     runs: 1
     ego: {route: nb_through, start_lane: 2, start_pos_m: 40, speed_mps: 12}
     events:
-      - {type: hard_brake, decel_mps2: 5.0, trigger: {at_s: 6.0}, lead_gap_m: 22.0, lead_speed_mps: 12.0}
+      - {id: lead, action: {type: spawn_vehicle, gap_m: 22.0, speed_mps: 12.0}}
+      - {trigger: {type: time, at_s: 6.0}, action: {type: brake, target: lead, decel_mps2: 5.0}}
   - {name: tiny_right, runs: 1, ego: {route: nb_right_harmon, start_lane: 1, start_pos_m: 60, speed_mps: 10}}

@@ -14,8 +14,6 @@ traffic:
   flows:
     - {route: main, vehs_per_hour: 900}
 events:
-  - type: hard_brake
-    decel_mps2: 5.0
-    trigger: {at_s: 6}
-    lead_gap_m: 20
+  - {id: lead, action: {type: spawn_vehicle, gap_m: 20}}
+  - {trigger: {type: time, at_s: 6}, action: {type: brake, target: lead, decel_mps2: 5.0}}
 planner: {name: idm}
