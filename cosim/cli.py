@@ -43,6 +43,18 @@ def _cmd_record(args) -> int:
     return 0
 
 
+def _cmd_report(args) -> int:
+    from cosim.report import regenerate
+
+    run_dir = Path(args.run_dir)
+    for name in ("metrics.json", "log.npz"):
+        if not (run_dir / name).exists():
+            raise UsageError(f"{run_dir}: no {name} (not a run folder written by cosim run)")
+    files = regenerate(run_dir, replay=not args.no_replay)
+    print(f"wrote {files['html']}")
+    return 0
+
+
 def _cmd_networks(args) -> int:
     from cosim.networks import build_all
 
@@ -68,6 +80,10 @@ def build_parser() -> argparse.ArgumentParser:
     rc.add_argument("--out", help="dataset folder (default: the config's out, results/cache/demos/sumo_expert)")
     rc.add_argument("--workers", type=int, help="parallel SUMO processes (default: the config's, 2)")
     rc.set_defaults(func=_cmd_record)
+    rp = sub.add_parser("report", help="(re)write the report of a run folder: report.md, report.html, replay.gif")
+    rp.add_argument("run_dir", help="a folder written by cosim run")
+    rp.add_argument("--no-replay", action="store_true", help="skip the animated replay")
+    rp.set_defaults(func=_cmd_report)
     n = sub.add_parser("networks", help="network tools")
     nsub = n.add_subparsers(dest="networks_command", required=True)
     b = nsub.add_parser("build", help="rebuild every network from its plain-XML sources")

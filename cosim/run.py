@@ -4,7 +4,7 @@ Writes into the run folder:
   metrics.json   the paper's metrics and the resolved scenario and versions (deterministic)
   timing.json    planner wall times and run wall time (not deterministic, kept apart)
   log.npz        the per-step RunLog (ego, plan, nearby agents); expert_log.npz beside it
-  report.md      the summary table
+  report.md, report.html, timeseries.png, topdown.png, replay.gif   the per-run report (cosim/report.py)
 """
 from __future__ import annotations
 
@@ -17,6 +17,7 @@ from pathlib import Path
 import numpy as np
 
 from cosim.metrics import compute_metrics
+from cosim.report import write_report
 from cosim.runner import EXPERT, RunOutput, expert_reference, simulate
 from cosim.scenario import Scenario
 
@@ -78,7 +79,7 @@ def run_scenario(sc: Scenario, planner: str, options: dict, out_dir: Path, gui: 
     if sc.outputs.log:
         out.log.save(out_dir / "log.npz")
     if sc.outputs.report:
-        (out_dir / "report.md").write_text(summary_markdown(record))
+        write_report(out_dir, record, out.log, expert_log, replay=sc.outputs.replay)
     return record
 
 
@@ -106,12 +107,3 @@ def summary_table(record: dict) -> str:
     rows += [("end", record.get("end_reason"))]
     w = max(len(k) for k, _ in rows)
     return "\n".join(f"{k:<{w}}  {_fmt(v)}" for k, v in rows)
-
-
-def summary_markdown(record: dict) -> str:
-    lines = [f"# {record['scenario']} - {record['planner']} - seed {record['seed']}", "",
-             "| metric | value |", "|---|---|"]
-    lines += [f"| {k} | {_fmt(record.get(k))} |" for k in SUMMARY_KEYS]
-    lines += ["", "## Events", ""]
-    lines += [f"- {e.get('type')} ({e.get('actor')}): {e.get('phase')}" for e in record.get("events", [])] or ["- none"]
-    return "\n".join(lines) + "\n"

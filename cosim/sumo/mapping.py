@@ -44,7 +44,7 @@ def load_net_map(net_file: str) -> NetMap:
         func = edge.getFunction()
         if func == "crossing":
             for ln in edge.getLanes():
-                crosswalks.append(_lane_polygon(np.asarray(ln.getShape(), float), ln.getWidth()))
+                crosswalks.append(lane_polygon(np.asarray(ln.getShape(), float), ln.getWidth()))
             continue
         if func == "walkingarea":
             continue
@@ -81,7 +81,7 @@ def load_net_map(net_file: str) -> NetMap:
                   seg_half_width=np.concatenate(hw))
 
 
-def _lane_polygon(shape: np.ndarray, width: float) -> np.ndarray:
+def lane_polygon(shape: np.ndarray, width: float) -> np.ndarray:
     d = np.diff(shape, axis=0)
     n = np.stack([-d[:, 1], d[:, 0]], 1) / np.maximum(np.linalg.norm(d, axis=1, keepdims=True), 1e-9)
     n = np.concatenate([n, n[-1:]])

@@ -1,0 +1,166 @@
+"""Tests of cosim.report on small synthetic run logs (no SUMO run)."""
+import base64
+import dataclasses
+import json
+import re
+
+import numpy as np
+import pytest
+from matplotlib.figure import Figure
+from PIL import Image
+
+from cosim import report as R
+from cosim.metrics import compute_metrics
+from driveirl.api import AgentKind
+from driveirl.runlog import MODE_EXPERT, RunLog
+from tests.test_metrics import make_log, straight
+
+T = 40  # 4 s at 0.1 s
+V = 10.0
+PLAN_T = np.arange(81) * 0.1  # the chosen plan: 8 s at 0.1 s
+PROPOSAL_STEPS = np.array([0, 10, 20, 30], np.int32)
+SAFE = np.array([True, True, False, True, False])  # proposal 0 is chosen; row 4 is nan padding
+TAKEOVER = {"t_s": 2.0, "x_m": 20.0, "y_m": 0.0, "route_s_m": 120.0, "reason": "ttc_below_bound",
+            "detail": "ttc 0.4 s | veh0", "distance_since_last_m": 20.0}
+
+
+def synthetic(proposals: bool = True) -> RunLog:
+    """Ego along +x at 10 m/s; a car ahead and a pedestrian; the expert drives steps 20-29; a
+    plan every step; five proposals (one unsafe lateral, one padding row) every 10 steps."""
+    ego = straight(T, V)
+    agents = np.stack([ego + [25.0, 0.0], np.tile([30.0, 6.0], (T, 1))], axis=1)  # (T, 2, 2)
+    log = make_log(ego, ego_v=V, agents_xy=agents, agents_v=[[8.0, 0.0]],
+                   agents_kind=[[AgentKind.VEHICLE, AgentKind.PEDESTRIAN]])
+    mode = np.zeros(T, np.int8)
+    mode[20:30] = MODE_EXPERT
+    plan = ego[:, None, :] + np.stack([V * PLAN_T, np.zeros_like(PLAN_T)], -1)[None]
+    stop_s = np.full((T, 1), 160.0)  # route starts at x = -100: stop line at x = 60
+    fields = dict(ego_mode=mode, plan_xy=plan, signal_route_s=stop_s,
+                  signal_state=np.where(np.arange(T)[:, None] < 25, "r", "g"))
+    if proposals:
+        tt = np.arange(9.0)
+        lat = np.array([0.0, 1.0, 3.5, -1.0, np.nan])  # lateral end offsets
+        xy = np.stack([np.broadcast_to(V * tt, (5, 9)), lat[:, None] * tt / 8], -1)  # (P, 9, 2)
+        fields.update(proposal_step=PROPOSAL_STEPS,
+                      proposals_xy=(ego[PROPOSAL_STEPS, None, None, :] + xy[None]).astype(np.float32),
+                      proposals_safe=np.tile(SAFE, (len(PROPOSAL_STEPS), 1)),
+                      proposals_chosen=np.zeros(len(PROPOSAL_STEPS), np.int32))
+    return dataclasses.replace(log, **fields)
+
+
+def record_of(log: RunLog, expert: RunLog | None, takeovers: list[dict]) -> dict:
+    return {"scenario": "synthetic", "planner": "test", "seed": 3, **compute_metrics(log, expert),
+            "takeovers": takeovers, "takeover_count": len(takeovers), "autonomous_distance_m": 20.0,
+            "events": [{"type": "cut_in", "actor": "veh0", "phase": "done", "t_approach_s": 0.5, "t_done_s": 3.0,
+                        "from_lane": 1}]}
+
+
+@pytest.fixture(scope="module")
+def full(tmp_path_factory):
+    log = synthetic()
+    expert = dataclasses.replace(log, ego_xy=log.ego_xy - [3.0, 0.0])
+    record = record_of(log, expert, [TAKEOVER])
+    out = tmp_path_factory.mktemp("full")
+    return out, record, log, R.write_report(out, record, log, expert)
+
+
+def _data_uris(page: str) -> dict[str, list[bytes]]:
+    found = re.findall(r'src="data:image/(png|gif);base64,([A-Za-z0-9+/=]+)"', page)
+    out = {"png": [], "gif": []}
+    for kind, data in found:
+        out[kind].append(base64.b64decode(data))
+    return out
+
+
+def test_files_and_self_contained_html(full):
+    out, _, _, paths = full
+    assert set(paths) == {"markdown", "html", "timeseries", "topdown", "replay"}
+    assert all(p.is_file() and p.parent == out for p in paths.values())
+    page = paths["html"].read_text()
+    assert "http" not in page and "<script" not in page and "<link" not in page and "url(" not in page
+    uris = _data_uris(page)
+    # the page embeds exactly the files written beside it
+    assert uris["png"] == [paths["timeseries"].read_bytes(), paths["topdown"].read_bytes()]
+    assert uris["gif"] == [paths["replay"].read_bytes()]
+    assert page.count("<img") == 3
+
+
+def test_takeovers_events_and_metrics_in_both_documents(full):
+    _, record, _, paths = full
+    md, page = paths["markdown"].read_text(), paths["html"].read_text()
+    for text in (md, page):
+        assert "ttc_below_bound" in text and "| 2.000 |" in md and "<td>2.000</td>" in page
+        assert "approach 0.500 s, done 3.000 s" in text and "from_lane=1" in text
+        assert "At t = 2.0 s (first takeover)" in text  # the top-down shows the takeover step
+    assert "ttc 0.4 s \\| veh0" in md  # a pipe in a cell does not break the table
+    assert "ttc 0.4 s | veh0" in page
+    assert f"| safety | {record['safety']:.3f} |" in md and "| takeover_count | 1 |" in md
+    assert "[HTML report](report.html)" in md and "[replay](replay.gif)" in md and "![topdown](topdown.png)" in md
+    # the paper's categories come first, in order
+    rows = [line.split(" | ")[0][2:] for line in md.splitlines() if line.startswith("| ")]
+    assert rows[1:9] == list(R.METRIC_KEYS[:8])
+
+
+def test_replay_frames(full):
+    _, _, log, paths = full
+    steps = R.replay_steps(log)
+    assert list(steps) == list(range(0, T, 3))  # ceil(1 / (4 fps * 0.1 s)) = 3 steps a frame
+    with Image.open(paths["replay"]) as gif:
+        assert gif.n_frames == len(steps)
+        assert gif.info["duration"] == 300  # real time
+        frame = np.asarray(gif.convert("RGB")).astype(int)
+    near = lambda rgb: (np.abs(frame - rgb).sum(-1) < 60).sum()  # noqa: E731
+    assert near((255, 0, 0)) > 50 and near((128, 0, 128)) > 20 and near((255, 215, 0)) > 50  # ego, plan, agents
+
+
+def test_replay_steps_caps_long_runs():
+    long = make_log(straight(3000, V), ego_v=V)
+    steps = R.replay_steps(long)
+    assert len(steps) == R.MAX_REPLAY_FRAMES and steps[1] == 25
+    assert len(R.replay_steps(make_log(straight(1, V), ego_v=V))) == 1
+
+
+def test_scene_draws_the_plan_in_force_and_its_proposals():
+    log = synthetic()
+    fig = Figure()
+    scene = R._Scene(fig.add_subplot(), log, None)
+    scene.show(10, "")
+    assert len(scene.safe.get_segments()) == 2  # proposals 1 and 3 (0 is the chosen plan, 4 padding)
+    assert len(scene.unsafe.get_segments()) == 1
+    assert np.allclose(scene.plan.get_xydata(), log.plan_xy[10])
+    assert len(scene.agents.get_paths()) == 1 and scene.peds.get_offsets().shape == (1, 2)
+    assert scene.signals.get_colors()[0][:3] == pytest.approx((0.839, 0.153, 0.157), abs=0.01)  # red
+    scene.show(11, "")  # planned again at 11 but no proposals logged there: only the plan
+    assert not scene.safe.get_segments() and not scene.unsafe.get_segments()
+    assert np.allclose(scene.plan.get_xydata(), log.plan_xy[11])
+
+
+def test_no_proposals_no_expert_no_replay(tmp_path):
+    log = make_log(straight(30, V), ego_v=V)  # no agents, no plan, no proposals, no signal
+    paths = R.write_report(tmp_path, {"scenario": "bare"}, log, None, replay=False)
+    assert "replay" not in paths and not (tmp_path / "replay.gif").exists()
+    md, page = paths["markdown"].read_text(), paths["html"].read_text()
+    assert "## Takeovers\n\nnone" in md and "replay" not in md.lower()
+    assert "| safety | - |" in md and "(middle of the run)" in md
+    assert len(_data_uris(page)["png"]) == 2 and not _data_uris(page)["gif"]
+
+
+def test_regenerate_round_trips_a_run_folder(tmp_path, full):
+    _, record, log, paths = full
+    expert = dataclasses.replace(log, ego_xy=log.ego_xy - [3.0, 0.0])
+    log.save(tmp_path / "log.npz")
+    expert.save(tmp_path / "expert_log.npz")
+    (tmp_path / "metrics.json").write_text(json.dumps(record))
+    again = R.regenerate(tmp_path)
+    for kind in ("markdown", "html", "topdown", "replay"):  # the reloaded run renders identically
+        assert again[kind].read_bytes() == paths[kind].read_bytes()
+    (tmp_path / "log.npz").unlink()
+    with pytest.raises(FileNotFoundError, match="log.npz"):
+        R.regenerate(tmp_path)
+
+
+def test_lane_shapes():
+    polys, lines, boxes = R._lane_shapes("strip")
+    assert len(polys) == len(lines) == len(boxes) > 0
+    polys, lines, boxes = R._lane_shapes("no_such_network")  # a synthetic log's network: no map
+    assert polys == lines == () and boxes.shape == (0, 4)
