@@ -14,7 +14,7 @@ import numpy as np
 
 from cosim.scenario import (AfterTrigger, Brake, CutIn, GapTrigger, PositionTrigger, PullOut, Scenario,
                             SpawnPedestrian, SpawnVehicle, Stop, SwitchSignal, TimeTrigger, TTCTrigger)
-from cosim.sumo.backend import EGO_ID, SumoSim, walk_ends
+from cosim.sumo.backend import EGO_ID, SumoSim, actor_id, walk_ends
 from driveirl.api import EgoState
 
 DEFAULT_LC_MODE = 1621
@@ -207,7 +207,7 @@ class CutInAction(_Action):
         self.lane = tc.vehicle.getLaneIndex(EGO_ID)
         self.arrival_gap = sp.gap_m - sp.rel_speed_mps * sp.lateral_duration_s  # gap when the change starts
         g0 = self.arrival_gap - sp.rel_speed_mps * sp.approach_s
-        vid = f"actor_{self.record_id}"
+        vid = actor_id(self.record_id)
         if not self._spawn(vid, _side_lane(tc, sp.side), g0 + ACTOR_LENGTH_M, self._v(ego), t):
             return False
         if self.phase != "failed":
@@ -245,7 +245,7 @@ class SpawnVehicleAction(_Action):
     def start(self, t: float, ego: EgoState) -> bool:
         sp = self.spec
         self.speed = sp.speed_mps if sp.speed_mps is not None else ego.v
-        vid = f"actor_{self.record_id}"
+        vid = actor_id(self.record_id)
         if not self._spawn(vid, _side_lane(self.tc, sp.lane), sp.gap_m + ACTOR_LENGTH_M, self.speed, t):
             return False
         if self.phase != "failed":
@@ -302,29 +302,21 @@ class PullOutAction(_Action):
     spec: PullOut
 
     def prepare(self) -> None:
-        """Park the actor in its bay at ego entry (it is a parked road user until triggered)."""
-        bays = {b["id"]: b for b in self.engine.meta.get("bays", [])}
-        bay = bays.get(self.spec.bay)
-        if bay is None:
-            self.set_phase("failed", 0.0, reason=f"unknown bay '{self.spec.bay}' (known: {', '.join(sorted(bays))})")
+        """Its vehicle has been parked in the bay since the warmup began (backend.write_demand)."""
+        vid = actor_id(self.record_id)
+        if not self.engine.alive(vid):
+            self.set_phase("failed", 0.0, reason=f"no vehicle parked in {self.spec.bay} (is warmup_s too short?)")
             return
-        route = next((r for r in self.engine.meta.get("routes", {}).values() if bay["edge"] in r), [bay["edge"]])
-        vid = f"actor_{self.record_id}"
-        tc = self.tc
-        tc.route.add(f"{vid}_route", route[route.index(bay["edge"]):])
-        tc.vehicle.add(vid, f"{vid}_route", typeID="actor", departLane=str(bay["lane"]), departPos="stop")
-        tc.vehicle.setParkingAreaStop(vid, self.spec.bay, duration=1e6)
         self._own(vid, self.record_id)
-        self.phase = "parked"
-        self.record["phase"] = "parked"
+        self.phase = self.record["phase"] = "parked"
 
     def start(self, t: float, ego: EgoState) -> bool:
         if self.phase == "failed":
             return True
         if not self.tc.vehicle.isStoppedParking(self.actor):
-            return False  # still pulling into the bay: wait
+            return False  # still pulling into the bay (a short warmup): wait
         self.tc.vehicle.resume(self.actor)
-        self.set_phase("pulling_out", t, gap_at_start_m=gap_ahead(self.tc, self.actor, ego))
+        self.set_phase("pulling_out", t)
         return True
 
     def step(self, t: float, ego: EgoState) -> None:

@@ -91,6 +91,7 @@ def write_demand(sc: Scenario, meta: dict, path: Path, ego_length: float, ego_wi
         if fl.stop_at not in bays:
             raise RouteError(f"field 'traffic.flows.{i}.stop_at': unknown bay '{fl.stop_at}' (known: {', '.join(sorted(bays))})")
         lines.append(f"  <flow {flow}><stop {_attrs(dict(parkingArea=fl.stop_at, duration=fl.stop_duration_s))}/></flow>")
+    lines += _parked_actors(sc, meta)
     ped = sc.traffic.pedestrians
     if ped.enabled and ped.persons_per_hour > 0:
         for name, spec in sorted(meta.get("pedestrian_routes", {}).items()):
@@ -102,6 +103,36 @@ def write_demand(sc: Scenario, meta: dict, path: Path, ego_length: float, ego_wi
     lines.append("</routes>")
     path.write_text("\n".join(lines) + "\n")
     return path
+
+
+PARKED_S = 1e6  # [s] "until a pull_out event resumes it"
+
+
+def actor_id(event_id: str) -> str:
+    """SUMO id of the vehicle an event puts on the road."""
+    return f"actor_{event_id}"
+
+
+def _parked_actors(sc: Scenario, meta: dict) -> list[str]:
+    """The vehicles of pull_out events, parked in their bays from the start of the warmup
+    (a pull_out event resumes its vehicle)."""
+    from cosim.sumo.mapping import RouteError
+
+    bays = {b["id"]: b for b in meta.get("bays", [])}
+    lines = []
+    for i, (eid, ev) in enumerate(zip(sc.event_ids(), sc.events)):
+        if ev.action.type != "pull_out":
+            continue
+        bay = bays.get(ev.action.bay)
+        if bay is None:
+            raise RouteError(f"field 'events.{i}.action.bay': unknown bay '{ev.action.bay}' (known: {', '.join(sorted(bays))})")
+        route = next((r for r in meta.get("routes", {}).values() if bay["edge"] in r), [bay["edge"]])
+        route = route[route.index(bay["edge"]):]
+        vid = actor_id(eid)
+        lines.append(f"  <vehicle {_attrs(dict(id=vid, type='actor', depart=0, departLane=bay['lane'], departPos='stop'))}>")
+        lines.append(f"    <route edges=\"{' '.join(route)}\"/><stop {_attrs(dict(parkingArea=bay['id'], duration=PARKED_S))}/>")
+        lines.append("  </vehicle>")
+    return lines
 
 
 class SimulatorStartError(RuntimeError):
