@@ -20,7 +20,9 @@ def _cmd_run(args) -> int:
         overrides["seed"] = args.seed
     if args.duration is not None:
         overrides["duration_s"] = args.duration
-    sc = load_scenario(args.scenario, overrides)
+    if args.no_replay:
+        overrides["outputs"] = {"replay": False}
+    sc = load_scenario(args.scenario, overrides, variant=args.variant)
     planner = args.planner or sc.planner.name
     options = dict(sc.planner.options) if planner == sc.planner.name else {}
     if args.no_safety_filter:
@@ -69,11 +71,13 @@ def build_parser() -> argparse.ArgumentParser:
     r = sub.add_parser("run", help="run one scenario in closed loop and print its metrics")
     r.add_argument("scenario", help="scenario YAML file")
     r.add_argument("--planner", help="driveirl | idm | constant_speed | expert | module:Class (default: the scenario's)")
+    r.add_argument("--variant", type=int, help="draw the randomizable parameters of variant N (default: their defaults)")
     r.add_argument("--seed", type=int, help="override the scenario seed")
     r.add_argument("--duration", type=float, help="override duration_s [s]")
     r.add_argument("--no-safety-filter", action="store_true", help="DriveIRL without its safety filter")
     r.add_argument("--out", help="output folder (default results/runs/<scenario>/<timestamp>_<planner>_seed<N>)")
     r.add_argument("--gui", action="store_true", help="show the run in sumo-gui (socket TraCI)")
+    r.add_argument("--no-replay", action="store_true", help="skip the report's animated replay")
     r.set_defaults(func=_cmd_run)
     rc = sub.add_parser("record", help="record SUMO-expert demonstrations (scenarios/record/*.yaml)")
     rc.add_argument("config", help="record config YAML, e.g. scenarios/record/record_default.yaml")

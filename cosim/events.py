@@ -116,7 +116,7 @@ class _Event:
             return math.hypot(ego.x - tr.xy[0], ego.y - tr.xy[1]) <= tr.radius_m
         if isinstance(tr, AfterTrigger):
             other = next(e for e in eng.events if e.id == tr.event)
-            t0 = other.t_start if tr.on == "start" else other.record.get("t_done_s")
+            t0 = other.t_start if tr.when == "start" else other.record.get("t_done_s")
             return t0 is not None and t >= t0 + tr.delay_s - 1e-9
         vid = eng.target(tr.target)
         if vid is None:
@@ -336,7 +336,7 @@ class SpawnPedestrianAction(_Action):
             return True
         spec = routes[self.spec.route]
         self.edges = list(spec["edges"] if isinstance(spec, dict) else spec)
-        self.ends = walk_ends(self.engine.net, self.edges) if len(self.edges) == 2 else (0.0, -1.0)
+        self.ends = walk_ends(self.engine.net, self.edges, self.spec.start_m) if len(self.edges) == 2 else (0.0, -1.0)
         self.persons: list[str] = []
         self.set_phase("spawning", t)
         self.step(t, ego)

@@ -129,7 +129,7 @@ class AfterTrigger(_Model):
 
     type: Literal["after"] = "after"
     event: str = Field(description="id of an earlier event")
-    on: Literal["start", "done"] = "start"
+    when: Literal["start", "done"] = Field("start", description="the other action's start or its end")
     delay_s: float = Field(0.0, ge=0.0, description="[s]")
 
 
@@ -198,6 +198,7 @@ class SpawnPedestrian(_Model):
     route: str = Field(description="pedestrian route of network.yaml (pedestrian_routes)")
     speed_mps: float = Field(1.3, gt=0.0, le=4.0, description="[m/s] walking speed")
     count: int = Field(1, ge=1, le=20, description="pedestrians, 1 s apart")
+    start_m: float = Field(5.0, ge=0.0, description="[m] before the crosswalk where they appear on the sidewalk")
 
 
 class SwitchSignal(_Model):

@@ -69,11 +69,14 @@ class DriveIRLPlanner:
         agent_range_m: float = 120.0,
         seed: int = 0,
         tune_allocator: bool = True,
+        torch_threads: int | None = 1,
     ):
         if tune_allocator:  # see driveirl/_alloc.py: keeps numpy temporaries off mmap
             from driveirl._alloc import tune_allocator as _tune
 
             _tune()
+        if torch_threads:  # process-wide: the network is tiny, and intra-op threads on a busy
+            torch.set_num_threads(int(torch_threads))  # machine made plan calls 50x slower
         self.use_safety_filter = bool(safety_filter)
         self.proposal_cfg = proposal_cfg or ProposalConfig()
         self.prediction_cfg = prediction_cfg or PredictionConfig()

@@ -185,6 +185,6 @@ def test_position_trigger_by_point():
 def test_after_trigger_chains_events():
     out, ev = _run(STRAIGHT, [_lead(speed=12.0),
                               dict(id="slow", trigger=dict(type="time", at_s=1.0), action=dict(type="brake", target="lead", decel_mps2=2.0, target_speed_mps=8.0, hold_s=1.0)),
-                              dict(trigger=dict(type="after", event="slow", on="done", delay_s=1.5), action=dict(type="stop", target="lead"))])
+                              dict(trigger=dict(type="after", event="slow", when="done", delay_s=1.5), action=dict(type="stop", target="lead"))])
     assert ev["e2"]["t_fired_s"] == pytest.approx(ev["slow"]["t_done_s"] + 1.5, abs=1e-6)
     assert ev["slow"].get("handed_over") is None and ev["e2"]["phase"] == "holding"

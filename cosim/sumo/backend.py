@@ -55,12 +55,11 @@ def _attrs(d: dict) -> str:
     return " ".join(f"{k}={quoteattr(str(v))}" for k, v in d.items() if v is not None)
 
 
-def walk_ends(net, edges: list[str]) -> tuple[float, float]:
-    """Depart/arrival positions [m] near the junction where a two-edge walk crosses, so that
+def walk_ends(net, edges: list[str], near: float = 15.0) -> tuple[float, float]:
+    """Depart/arrival positions [m] ``near`` the junction where a two-edge walk crosses, so that
     pedestrians appear shortly before the crosswalk instead of walking a whole block first."""
     a, b = net.getEdge(edges[0]), net.getEdge(edges[-1])
     shared = {a.getFromNode().getID(), a.getToNode().getID()} & {b.getFromNode().getID(), b.getToNode().getID()}
-    near = 15.0
     depart = a.getLength() - near if a.getToNode().getID() in shared else near
     arrive = near if b.getFromNode().getID() in shared else b.getLength() - near
     return max(0.0, min(depart, a.getLength())), max(0.0, min(arrive, b.getLength()))
