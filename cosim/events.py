@@ -22,6 +22,7 @@ DEFAULT_SPEED_MODE = 31
 LEAD_LOOKAHEAD_M = 150.0  # [m] how far ahead "lead" is searched
 ACTOR_LENGTH_M = 4.8  # [m] vType "actor" (backend.write_demand)
 STATE_CHARS = {"red": "r", "yellow": "y", "green": "G"}
+MERGE_TIMEOUT_S = 60.0  # [s] a vehicle leaving a bay must be back in its lane by then
 
 
 def gap_ahead(tc, vid: str, ego: EgoState) -> float:
@@ -66,11 +67,11 @@ class EventEngine:
         vid = self.actors.get(name)
         return vid if self.alive(vid) else None
 
-    def take(self, vid: str, action: "_Action") -> None:
-        """``action`` scripts ``vid`` from now on; the one that did hands it over."""
+    def take(self, vid: str, action: "_Action", t: float) -> None:
+        """``action`` scripts ``vid`` from time t on; the one that did hands it over."""
         prev = self.controller.get(vid)
         if prev is not None and prev is not action:
-            prev.handed_over()
+            prev.handed_over(t)
         self.controller[vid] = action
 
     def release(self, vid: str) -> None:
@@ -101,7 +102,7 @@ class _Event:
             self.t_start = t
             self.record["t_fired_s"] = round(t, 3)
             return
-        if a.actor and a.phase not in ("parked",) and not self.engine.alive(a.actor):
+        if a.actor and a.phase not in a.may_vanish and not self.engine.alive(a.actor):
             a.set_phase("failed", t, reason="actor left the simulation")
             return
         a.step(t, ego)
@@ -137,6 +138,7 @@ class _Action:
         self.spec, self.engine, self.tc, self.record_id = spec, engine, engine.tc, eid
         self.actor: str | None = None
         self.phase = "waiting"
+        self.may_vanish: tuple[str, ...] = ()  # phases in which the actor may be off SUMO's vehicle list
         self.record: dict = {"action": spec.type, "actor": None, "phase": self.phase}
 
     def set_phase(self, phase: str, t: float, **extra) -> None:
@@ -154,16 +156,16 @@ class _Action:
     def step(self, t: float, ego: EgoState) -> None:
         raise NotImplementedError
 
-    def handed_over(self) -> None:
-        """Another action took this one's vehicle."""
-        self.set_phase("done", self.tc.simulation.getTime(), handed_over=True)
+    def handed_over(self, t: float) -> None:
+        """Another action took this one's vehicle at time t."""
+        self.set_phase("done", t, handed_over=True)
 
-    def _own(self, vid: str, eid: str | None = None) -> None:
+    def _own(self, vid: str, t: float, eid: str | None = None) -> None:
         self.actor = vid
         self.record["actor"] = vid
         if eid is not None:
             self.engine.actors[eid] = vid
-        self.engine.take(vid, self)
+        self.engine.take(vid, self, t)
 
     def _finish(self, t: float) -> None:
         self.engine.release(self.actor)
@@ -211,7 +213,7 @@ class CutInAction(_Action):
         if not self._spawn(vid, _side_lane(tc, sp.side), g0 + ACTOR_LENGTH_M, self._v(ego), t):
             return False
         if self.phase != "failed":
-            self._own(vid, self.record_id)
+            self._own(vid, t, self.record_id)
             self.t0 = t
             self.set_phase("approach", t, from_lane=_side_lane(tc, sp.side))
         return True
@@ -249,7 +251,7 @@ class SpawnVehicleAction(_Action):
         if not self._spawn(vid, _side_lane(self.tc, sp.lane), sp.gap_m + ACTOR_LENGTH_M, self.speed, t):
             return False
         if self.phase != "failed":
-            self._own(vid, self.record_id)
+            self._own(vid, t, self.record_id)
             self.set_phase("holding", t, speed_mps=self.speed)
         return True
 
@@ -276,7 +278,7 @@ class BrakeAction(_Action):
             return True
         decel, _, _ = self._params()
         tc = self.tc
-        self._own(vid)
+        self._own(vid, t)
         tc.vehicle.setDecel(vid, max(decel, 4.5))
         tc.vehicle.setEmergencyDecel(vid, max(decel, 9.0))
         tc.vehicle.setSpeedMode(vid, 0)
@@ -307,8 +309,9 @@ class PullOutAction(_Action):
         if not self.engine.alive(vid):
             self.set_phase("failed", 0.0, reason=f"no vehicle parked in {self.spec.bay} (is warmup_s too short?)")
             return
-        self._own(vid, self.record_id)
+        self._own(vid, 0.0, self.record_id)
         self.phase = self.record["phase"] = "parked"
+        self.may_vanish = ("parked", "pulling_out")  # SUMO lists it again once it is back in its lane
 
     def start(self, t: float, ego: EgoState) -> bool:
         if self.phase == "failed":
@@ -321,6 +324,10 @@ class PullOutAction(_Action):
 
     def step(self, t: float, ego: EgoState) -> None:
         tc = self.tc
+        if not self.engine.alive(self.actor):  # waiting for room to merge back into its lane
+            if t > self.record["t_pulling_out_s"] + MERGE_TIMEOUT_S:
+                self.set_phase("failed", t, reason=f"not back in traffic {MERGE_TIMEOUT_S:g} s after leaving the bay")
+            return
         if not tc.vehicle.isStopped(self.actor) and tc.vehicle.getSpeed(self.actor) > 1.0:
             self.record["lane"] = tc.vehicle.getLaneID(self.actor)
             self._finish(t)
