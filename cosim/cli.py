@@ -57,6 +57,34 @@ def _cmd_report(args) -> int:
     return 0
 
 
+def _cmd_suite(args) -> int:
+    from cosim.suite import run_suite
+
+    summary = run_suite(args.suite, out=Path(args.out) if args.out else None, workers=args.workers,
+                        backend=args.backend, address=args.address, resume=args.resume,
+                        previous=Path(args.compare) if args.compare else None)
+    print(suite_table(summary))
+    errors = summary.get("errors", [])
+    if errors and args.fail_on_error:
+        print(f"cosim: {len(errors)} run(s) ended in an error", file=sys.stderr)
+        return 1
+    return 0
+
+
+def suite_table(summary: dict) -> str:
+    rows = [("planner", "runs", "errors", "km", "takeovers", "per 100 km", "collision rate", "nuPlan")]
+    for name, g in sorted(summary.get("planners", {}).items()):
+        rows.append((name, str(g.get("runs")), str(g.get("error_runs")), f"{g.get('autonomous_km') or 0:.2f}",
+                     str(g.get("takeovers")), _num((g.get("takeovers_per_100km") or {}).get("value")),
+                     _num((g.get("collision_rate") or {}).get("value")), _num(g.get("mean_nuplan_score"))))
+    w = [max(len(r[i]) for r in rows) for i in range(len(rows[0]))]
+    return "\n".join("  ".join(c.ljust(w[i]) for i, c in enumerate(r)) for r in rows)
+
+
+def _num(v) -> str:
+    return "-" if v is None else f"{v:.3g}"
+
+
 def _cmd_networks(args) -> int:
     from cosim.networks import build_all
 
@@ -88,6 +116,16 @@ def build_parser() -> argparse.ArgumentParser:
     rp.add_argument("run_dir", help="a folder written by cosim run")
     rp.add_argument("--no-replay", action="store_true", help="skip the animated replay")
     rp.set_defaults(func=_cmd_report)
+    su = sub.add_parser("suite", help="run a stress suite (scenarios/suites/*.yaml) and write its takeover-rate report")
+    su.add_argument("suite", help="suite YAML, e.g. scenarios/suites/smoke.yaml")
+    su.add_argument("--out", help="suite folder (default results/suites/<name>)")
+    su.add_argument("--workers", type=int, help="parallel runs (default: the suite's)")
+    su.add_argument("--backend", choices=("process", "ray"), default="process", help="worker processes (default) or Ray")
+    su.add_argument("--address", help="Ray cluster address (with --backend ray; default: a local Ray)")
+    su.add_argument("--resume", action="store_true", help="finish an interrupted suite: skip the runs already in results.jsonl")
+    su.add_argument("--compare", help="a previous suite's summary.json: flag significant regressions")
+    su.add_argument("--fail-on-error", action="store_true", help="exit 1 when any run ended in an error (CI)")
+    su.set_defaults(func=_cmd_suite)
     n = sub.add_parser("networks", help="network tools")
     nsub = n.add_subparsers(dest="networks_command", required=True)
     b = nsub.add_parser("build", help="rebuild every network from its plain-XML sources")
@@ -103,12 +141,13 @@ def main(argv: list[str] | None = None) -> int:
     from cosim.sumo.backend import SimulatorStartError
     from cosim.sumo.mapping import RouteError
     from cosim.record import RecordConfigError
+    from cosim.suite import SuiteError
     from driveirl.registry import PlannerLoadError
 
     args = build_parser().parse_args(argv)
     try:
         return args.func(args)
-    except ScenarioError as err:
+    except (ScenarioError, SuiteError) as err:
         print(f"cosim: error: {err}", file=sys.stderr)
         return 2
     except (RouteError, PlannerLoadError, UsageError, RecordConfigError) as err:

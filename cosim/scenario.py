@@ -305,7 +305,7 @@ _DISCRIMINATOR_TAGS = {"time", "gap", "ttc", "position", "after", "cut_in", "spa
                        "pull_out", "spawn_pedestrian", "switch_signal"}
 
 
-def _format_error(path: Path, err: ValidationError) -> str:
+def format_validation_error(path: Path, err: ValidationError) -> str:
     e = err.errors()[0]
     tags = {"function-after[_event_references(), Scenario]"} | _DISCRIMINATOR_TAGS
     loc = ".".join(str(p) for p in e["loc"] if not isinstance(p, str) or p not in tags)
@@ -330,7 +330,7 @@ def parse_scenario(data: dict, source: str | Path = "<scenario>") -> Scenario:
     try:
         return Scenario.model_validate(data)
     except ValidationError as err:
-        raise ScenarioError(_format_error(Path(source), err)) from None
+        raise ScenarioError(format_validation_error(Path(source), err)) from None
 
 
 def load_scenario(path: str | Path, overrides: dict | None = None, variant: int | None = None,

@@ -37,3 +37,26 @@ class Broken:
 
     def plan(self, inp):
         raise RuntimeError("planner exploded")
+
+
+class Sleepy(ConstantSpeedPlanner):
+    """Hangs on its first plan call (the suite's run timeout must end it)."""
+
+    name = "sleepy"
+
+    def plan(self, inp: PlannerInput) -> PlanResult:
+        import time
+
+        time.sleep(3600)
+
+
+class Crash(ConstantSpeedPlanner):
+    """Kills its own process (as SUMO crashing inside libsumo would) at its first plan call."""
+
+    name = "crash"
+
+    def plan(self, inp: PlannerInput) -> PlanResult:
+        import os
+        import signal
+
+        os.kill(os.getpid(), signal.SIGKILL)

@@ -134,6 +134,9 @@ def _parked_actors(sc: Scenario, meta: dict) -> list[str]:
     return lines
 
 
+INSERT_ATTEMPTS = 4
+
+
 class SimulatorStartError(RuntimeError):
     """SUMO (or sumo-gui) could not be started; the message is one line."""
 
@@ -216,27 +219,31 @@ class SumoSim:
     # --- the ego -------------------------------------------------------------------------
     def add_ego(self, edges: list[str], lane: int, pos_m: float, speed_mps: float, external: bool) -> None:
         """Insert the ego on ``lane`` of the first edge at front-bumper position ``pos_m``,
-        clearing vehicles that would block insertion. The ego gets its full route."""
+        clearing vehicles that would block insertion (a wider stretch on each retry: a fast
+        follower needs room to brake). The ego gets its full route."""
         tc = self.tc
         lane_id = f"{edges[0]}_{lane}"
-        for vid in tc.lane.getLastStepVehicleIDs(lane_id):
-            p = tc.vehicle.getLanePosition(vid)
-            if pos_m - 30.0 < p < pos_m + 15.0:
-                tc.vehicle.remove(vid)
         tc.route.add("ego_route", edges)
-        tc.vehicle.add(EGO_ID, "ego_route", typeID="ego_expert", departLane=str(lane),
-                       departPos=str(pos_m), departSpeed=str(speed_mps))
-        tc.vehicle.setLaneChangeMode(EGO_ID, 0)  # the ego keeps its lane chain
-        if external:
-            tc.vehicle.setSpeedMode(EGO_ID, 0)
-            tc.vehicle.setColor(EGO_ID, (255, 0, 0, 255))
-        tc.vehicle.subscribeContext(EGO_ID, self.K.CMD_GET_VEHICLE_VARIABLE, SENSE_RADIUS_M, [
-            self.K.VAR_POSITION, self.K.VAR_ANGLE, self.K.VAR_SPEED, self.K.VAR_ACCELERATION,
-            self.K.VAR_LENGTH, self.K.VAR_WIDTH, self.K.VAR_LANE_ID, self.K.VAR_LANEPOSITION,
-            self.K.VAR_VEHICLECLASS])
-        self.step()
-        if EGO_ID not in tc.vehicle.getIDList():
-            raise RuntimeError(f"SUMO could not insert the ego on lane {lane_id} at {pos_m} m")
+        for attempt in range(INSERT_ATTEMPTS):
+            behind = (30.0 + 3.0 * speed_mps) * (attempt + 1)
+            for vid in tc.lane.getLastStepVehicleIDs(lane_id):
+                if pos_m - behind < tc.vehicle.getLanePosition(vid) < pos_m + 15.0 * (attempt + 1):
+                    tc.vehicle.remove(vid)
+            tc.vehicle.add(EGO_ID, "ego_route", typeID="ego_expert", departLane=str(lane),
+                           departPos=str(pos_m), departSpeed=str(speed_mps))
+            tc.vehicle.setLaneChangeMode(EGO_ID, 0)  # the ego keeps its lane chain
+            if external:
+                tc.vehicle.setSpeedMode(EGO_ID, 0)
+                tc.vehicle.setColor(EGO_ID, (255, 0, 0, 255))
+            tc.vehicle.subscribeContext(EGO_ID, self.K.CMD_GET_VEHICLE_VARIABLE, SENSE_RADIUS_M, [
+                self.K.VAR_POSITION, self.K.VAR_ANGLE, self.K.VAR_SPEED, self.K.VAR_ACCELERATION,
+                self.K.VAR_LENGTH, self.K.VAR_WIDTH, self.K.VAR_LANE_ID, self.K.VAR_LANEPOSITION,
+                self.K.VAR_VEHICLECLASS])
+            self.step()
+            if EGO_ID in tc.vehicle.getIDList():
+                return
+            tc.vehicle.remove(EGO_ID)  # still waiting to be inserted: withdraw, clear more, retry
+        raise RuntimeError(f"SUMO could not insert the ego on lane {lane_id} at {pos_m} m ({INSERT_ATTEMPTS} attempts)")
 
     def move_ego(self, state: EgoState) -> None:
         """Place the externally driven ego for the next step (moveToXY + its speed, so that

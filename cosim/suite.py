@@ -1,0 +1,416 @@
+"""`cosim suite SUITE.yaml`: many randomized variants of the scenario families, for several
+planners, in parallel, durable and resumable.
+
+A suite names scenario families (scenario files), how many variants of each, the planners to
+compare and a suite seed; variant v of a family is ``load_scenario(file, variant=v,
+suite_seed=seed)``, so the runs are fixed by the suite file alone. Every run is one task:
+
+1. the expert references of all variants are run first (one per variant, cached under
+   ``cache/expert/``: every planner of a variant is scored against the same expert run);
+2. then every (family, variant, planner) run, each in a worker process (libsumo allows one SUMO
+   per process) under a wall-clock timeout. A Python error, a SUMO error, a planner exception
+   (the takeover monitor's planner_error: the run finishes under the expert, but it is a bug, so
+   the record is an error that keeps its metrics), a worker that dies (SUMO crashing takes its
+   process with it) or a timeout make that run an ``error`` record with a one-line message, and
+   the suite goes on;
+3. each finished record is appended to ``results.jsonl`` as one line written with a single
+   ``write`` and fsync'd, so a killed suite keeps every finished run; ``--resume`` skips the
+   run ids already there;
+4. the summary and the takeover-rate report (cosim/suite_report.py) are written from the
+   records: summary.json depends only on the set of records, so 1 or N workers, the process or
+   the Ray backend, and an interrupted-then-resumed suite all give the same summary.
+
+Folder layout (``--out``, default ``results/suites/<name>``): ``suite.yaml`` (the resolved suite),
+``results.jsonl``, ``runs/<family>/<variant>/<planner>/`` (metrics.json, log.npz, ...),
+``cache/expert/``, ``summary.json``, ``report.md``, ``report.html``.
+"""
+from __future__ import annotations
+
+import json
+import math
+import multiprocessing as mp
+import os
+import time
+from collections import deque
+from multiprocessing.connection import wait as mp_wait
+from pathlib import Path
+from typing import Callable, Iterable, Literal
+
+import yaml
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+
+from cosim.scenario import ScenarioError, format_validation_error, load_scenario
+
+RESULTS = "results.jsonl"
+POLL_S = 0.2  # [s] scheduler poll period
+KILL_GRACE_S = 5.0  # [s] a timed-out worker gets this long to terminate before it is killed
+
+
+class SuiteError(ValueError):
+    """Bad suite input; ``str(e)`` is one line naming the file and field."""
+
+
+class _Model(BaseModel):
+    model_config = ConfigDict(extra="forbid", frozen=True)
+
+
+class SuitePlanner(_Model):
+    name: str = Field(description="driveirl | idm | constant_speed | expert | module:Class")
+    label: str | None = Field(None, description="name in the report (default: name); unique in the suite")
+    options: dict = {}
+
+    @property
+    def key(self) -> str:
+        return self.label or self.name
+
+
+class SuiteFamily(_Model):
+    scenario: str = Field(description="scenario file (relative to the suite file's folder or the working directory)")
+    variants: int = Field(ge=1, le=100_000)
+    overrides: dict = Field({}, description="merged into each variant (e.g. duration_s)")
+
+    @property
+    def family(self) -> str:
+        return Path(self.scenario).stem
+
+
+class Suite(_Model):
+    name: str
+    seed: int = Field(0, ge=0)
+    planners: list[SuitePlanner] = Field(min_length=1)
+    families: list[SuiteFamily] = Field(min_length=1)
+    overrides: dict = Field({}, description="merged into every scenario, before the family's overrides")
+    workers: int = Field(2, ge=1, le=512)
+    run_timeout_s: float = Field(900.0, gt=0.0, description="[s] wall time of one run")
+    keep_logs: bool = Field(True, description="keep each run's log.npz (the worst runs' reports are drawn from them)")
+    worst_reports: int = Field(5, ge=0, description="full reports (with replay) for this many worst runs per planner")
+
+    @model_validator(mode="after")
+    def _unique(self):
+        keys = [p.key for p in self.planners]
+        if len(set(keys)) != len(keys):
+            raise ValueError("planners: labels must be unique (give 'label' to planners that share a name)")
+        fams = [f.family for f in self.families]
+        if len(set(fams)) != len(fams):
+            raise ValueError("families: each scenario file once")
+        return self
+
+
+def load_suite(path: str | Path) -> tuple[Suite, list[Path]]:
+    """The validated suite and its scenario files (resolved, checked to load)."""
+    path = Path(path)
+    try:
+        data = yaml.safe_load(path.read_text())
+    except FileNotFoundError:
+        raise SuiteError(f"{path}: file not found") from None
+    except yaml.YAMLError as err:
+        raise SuiteError(f"{path}: not valid YAML: {str(err).splitlines()[0]}") from None
+    if not isinstance(data, dict):
+        raise SuiteError(f"{path}: expected a mapping at the top level")
+    try:
+        suite = Suite.model_validate(data)
+    except ValidationError as err:
+        raise SuiteError(format_validation_error(path, err)) from None
+    files = []
+    for i, fam in enumerate(suite.families):
+        cands = [path.parent / fam.scenario, Path(fam.scenario)]
+        found = next((c for c in cands if c.is_file()), None)
+        if found is None:
+            raise SuiteError(f"{path}: field 'families.{i}.scenario': no file {fam.scenario}")
+        try:  # fail now, not in run 417
+            load_scenario(found, _merge(suite.overrides, fam.overrides))
+        except ScenarioError as err:
+            raise SuiteError(f"{path}: field 'families.{i}': {err}") from None
+        files.append(found.resolve())
+    return suite, files
+
+
+def _merge(*dicts: dict) -> dict:
+    from cosim.scenario import _deep_merge
+
+    out: dict = {}
+    for d in dicts:
+        out = _deep_merge(out, d)
+    return out
+
+
+# ---- tasks ----------------------------------------------------------------------------------
+def run_id(family: str, variant: int, planner: str) -> str:
+    return f"{family}/{variant:03d}/{planner}"
+
+
+def make_tasks(suite: Suite, files: list[Path], out: Path) -> tuple[list[dict], list[dict]]:
+    """(expert reference tasks, run tasks), both in a fixed order."""
+    experts, runs = [], []
+    common = dict(suite_seed=suite.seed, suite_dir=str(out.resolve()), cwd=os.getcwd(),
+                  keep_logs=suite.keep_logs)
+    for fam, path in zip(suite.families, files):
+        overrides = _merge(suite.overrides, fam.overrides)
+        for v in range(fam.variants):
+            base = dict(common, family=fam.family, scenario=str(path), variant=v, overrides=overrides)
+            if any(p.name != "expert" for p in suite.planners):
+                experts.append(dict(base, kind="expert", run_id=run_id(fam.family, v, "_expert")))
+            for p in suite.planners:
+                rid = run_id(fam.family, v, p.key)
+                runs.append(dict(base, kind="run", run_id=rid, planner=p.key, planner_name=p.name,
+                                 planner_options=p.options, run_dir=f"runs/{rid}"))
+    return experts, runs
+
+
+METRIC_KEYS_DROPPED = ("versions", "resolved_scenario", "planner_info", "events", "takeovers", "planner_options",
+                       "scenario", "planner", "seed", "checkpoint")
+
+
+def run_task(task: dict) -> dict:
+    """Run one task in this process; returns its record (errors become error records)."""
+    os.chdir(task["cwd"])
+    t0 = time.perf_counter()
+    base = {k: task[k] for k in ("run_id", "family", "variant")}
+    if task["kind"] == "run":
+        base.update(planner=task["planner"], run_dir=task["run_dir"])
+    try:
+        from cosim.run import run_scenario
+        from cosim.runner import expert_reference
+
+        sc = load_scenario(task["scenario"], task["overrides"], variant=task["variant"], suite_seed=task["suite_seed"])
+        cache = Path(task["suite_dir"]) / "cache" / "expert"
+        if task["kind"] == "expert":
+            expert_reference(sc, cache)
+            return dict(base, status="ok", error=None, wall_s=round(time.perf_counter() - t0, 3))
+        if not task["keep_logs"]:
+            sc = sc.model_copy(update={"outputs": sc.outputs.model_copy(update={"log": False})})
+        sc = sc.model_copy(update={"outputs": sc.outputs.model_copy(update={"report": False})})
+        rec = run_scenario(sc, task["planner_name"], dict(task["planner_options"]),
+                           Path(task["suite_dir"]) / task["run_dir"], expert_cache=cache)
+        metrics = {k: v for k, v in rec.items() if k not in METRIC_KEYS_DROPPED and not isinstance(v, (list, dict))}
+        metrics["takeover_reasons"] = rec.get("takeover_reasons", {})
+        crashes = [t for t in rec.get("takeovers", []) if t["reason"] == "planner_error"]
+        # a planner exception is a bug to fix, not driving: the run is an error (its metrics kept)
+        error = f"planner raised {len(crashes)} time(s), first at {crashes[0]['t_s']} s: {crashes[0]['detail']}"[:500] if crashes else None
+        return dict(base, status="error" if crashes else "ok", error=error, seed=sc.seed,
+                    sim_s=round(rec["steps"] * sc.step_s, 3), metrics=metrics, takeovers=rec.get("takeovers", []),
+                    events=rec.get("events", []), wall_s=round(time.perf_counter() - t0, 3))
+    except Exception as err:  # the run is an error record; the suite goes on
+        msg = " ".join(f"{type(err).__name__}: {err}".split())[:500]
+        return dict(base, status="error", error=msg, wall_s=round(time.perf_counter() - t0, 3))
+
+
+def error_record(task: dict, message: str, wall_s: float) -> dict:
+    rec = {k: task[k] for k in ("run_id", "family", "variant")}
+    if task["kind"] == "run":
+        rec.update(planner=task["planner"], run_dir=task["run_dir"])
+    return dict(rec, status="error", error=message, wall_s=round(wall_s, 3))
+
+
+# ---- durable results ---------------------------------------------------------------------------
+class ResultLog:
+    """results.jsonl: one record per line, appended with one write and fsync'd."""
+
+    def __init__(self, path: Path):
+        self.path = path
+        path.parent.mkdir(parents=True, exist_ok=True)
+        self._fd = os.open(path, os.O_WRONLY | os.O_APPEND | os.O_CREAT, 0o644)
+        if path.stat().st_size and not path.read_bytes().endswith(b"\n"):
+            os.write(self._fd, b"\n")  # a killed suite's cut-off last line stays on its own
+    def append(self, record: dict) -> None:
+        os.write(self._fd, (json.dumps(record, sort_keys=True) + "\n").encode())
+        os.fsync(self._fd)
+
+    def close(self) -> None:
+        os.close(self._fd)
+
+
+# ---- backends ----------------------------------------------------------------------------------
+def _worker_main(conn) -> None:
+    from driveirl.planner import DriveIRLPlanner  # noqa: F401  (import torch etc. once per worker)
+
+    while True:
+        task = conn.recv()
+        if task is None:
+            return
+        conn.send(run_task(task))
+
+
+class _Worker:
+    def __init__(self, ctx):
+        self.conn, child = ctx.Pipe()
+        self.proc = ctx.Process(target=_worker_main, args=(child,), daemon=True)
+        self.proc.start()
+        child.close()
+        self.task: dict | None = None
+        self.t0 = 0.0
+
+    def give(self, task: dict) -> None:
+        self.task, self.t0 = task, time.monotonic()
+        self.conn.send(task)
+
+    def stop(self, kill: bool = False) -> None:
+        if kill:
+            self.proc.terminate()
+            self.proc.join(KILL_GRACE_S)
+            if self.proc.is_alive():
+                self.proc.kill()
+        else:
+            try:
+                self.conn.send(None)
+            except (BrokenPipeError, OSError):
+                pass
+        self.proc.join(KILL_GRACE_S)
+
+
+def run_processes(tasks: Iterable[dict], workers: int, timeout_s: float, on_record: Callable[[dict], None]) -> None:
+    """Run tasks on ``workers`` spawned processes; a dead or timed-out worker is replaced."""
+    ctx = mp.get_context("spawn")
+    pending = deque(tasks)
+    pool = [_Worker(ctx) for _ in range(min(workers, len(pending)))]
+    try:
+        while pending or any(w.task for w in pool):
+            for w in pool:
+                if w.task is None and pending:
+                    w.give(pending.popleft())
+            busy = [w for w in pool if w.task]
+            ready = set(mp_wait([w.conn for w in busy] + [w.proc.sentinel for w in busy], timeout=POLL_S))
+            for i, w in enumerate(pool):
+                if not w.task:
+                    continue
+                elapsed = time.monotonic() - w.t0
+                if w.conn in ready:
+                    try:
+                        rec = w.conn.recv()
+                    except (EOFError, OSError):
+                        rec = None
+                    if rec is not None:
+                        w.task = None
+                        on_record(rec)
+                        continue
+                if w.proc.sentinel in ready or not w.proc.is_alive():
+                    w.proc.join(KILL_GRACE_S)
+                    code = w.proc.exitcode
+                    on_record(error_record(w.task, f"worker process died (exit code {code}): SUMO or the planner crashed", elapsed))
+                    w.stop(kill=True)
+                    pool[i] = _Worker(ctx)
+                elif elapsed > timeout_s:
+                    on_record(error_record(w.task, f"timed out after {timeout_s:g} s", elapsed))
+                    w.stop(kill=True)
+                    pool[i] = _Worker(ctx)
+    finally:
+        for w in pool:
+            w.stop(kill=bool(w.task))
+
+
+def run_ray(tasks: Iterable[dict], workers: int, timeout_s: float, on_record: Callable[[dict], None],
+            address: str | None = None) -> None:
+    """Run tasks as Ray tasks (one CPU each) on a cluster (``address``) or a local Ray with
+    ``workers`` CPUs; at most as many in flight as the cluster has CPUs, so a task's timeout
+    counts from about its start."""
+    import ray
+
+    if not ray.is_initialized():
+        kw = dict(include_dashboard=False, log_to_driver=False, configure_logging=False)
+        if address:
+            ray.init(address=address, **kw)
+        else:
+            ray.init(num_cpus=workers, **kw)
+    slots = max(1, int(ray.cluster_resources().get("CPU", workers)))
+    remote = ray.remote(num_cpus=1, max_retries=0)(run_task)
+    pending = deque(tasks)
+    flying: dict = {}
+    while pending or flying:
+        while pending and len(flying) < slots:
+            t = pending.popleft()
+            flying[remote.remote(t)] = (t, time.monotonic())
+        ready, _ = ray.wait(list(flying), num_returns=1, timeout=POLL_S)
+        for ref in ready:
+            task, t0 = flying.pop(ref)
+            try:
+                on_record(ray.get(ref))
+            except Exception as err:  # the worker died (WorkerCrashedError) or the task failed
+                on_record(error_record(task, " ".join(f"{type(err).__name__}: {err}".split())[:500], time.monotonic() - t0))
+        now = time.monotonic()
+        for ref, (task, t0) in list(flying.items()):
+            if now - t0 > timeout_s:
+                ray.cancel(ref, force=True)
+                flying.pop(ref)
+                on_record(error_record(task, f"timed out after {timeout_s:g} s", now - t0))
+
+
+# ---- the suite ---------------------------------------------------------------------------------
+def default_out(suite: Suite) -> Path:
+    return Path("results/suites") / suite.name
+
+
+def run_suite(path: str | Path, out: Path | None = None, workers: int | None = None,
+              backend: Literal["process", "ray"] = "process", address: str | None = None,
+              resume: bool = False, previous: Path | None = None, progress: bool = True) -> dict:
+    """Run (or resume) a suite and write its report; returns the summary."""
+    from cosim.suite_report import load_records, summarize, write_suite_report
+
+    suite, files = load_suite(path)
+    out = Path(out) if out else default_out(suite)
+    results = out / RESULTS
+    if results.exists() and not resume:
+        raise SuiteError(f"{out}: holds a suite already ({RESULTS}); pass --resume to finish it, or --out elsewhere")
+    out.mkdir(parents=True, exist_ok=True)
+    resolved = suite.model_dump(mode="json")
+    if resume and (out / "suite.yaml").exists() and yaml.safe_load((out / "suite.yaml").read_text()) != resolved:
+        raise SuiteError(f"{out}: was started from a different suite; --resume needs the same suite file")
+    (out / "suite.yaml").write_text(yaml.safe_dump(resolved, sort_keys=False))
+    experts, runs = make_tasks(suite, files, out)
+    done = {r["run_id"] for r in load_records(results)}
+    todo = [t for t in runs if t["run_id"] not in done]
+    needed = {(t["family"], t["variant"]) for t in todo}
+    experts = [t for t in experts if (t["family"], t["variant"]) in needed]
+    n = workers or suite.workers
+    log = ResultLog(results)
+    state = {"done": len(runs) - len(todo), "errors": 0, "t0": time.monotonic()}
+
+    def expert_done(rec: dict) -> None:  # expert failures show up again in their runs' records
+        pass
+
+    def record(rec: dict) -> None:
+        log.append(rec)
+        state["done"] += 1
+        state["errors"] += rec["status"] == "error"
+        if progress:
+            el = time.monotonic() - state["t0"]
+            tail = f" ERROR {rec['error']}" if rec["status"] == "error" else ""
+            print(f"[{state['done']}/{len(runs)}] {rec['run_id']} {rec['status']} ({el:.0f} s){tail}", flush=True)
+
+    runner = (lambda ts, cb: run_ray(ts, n, suite.run_timeout_s, cb, address)) if backend == "ray" else \
+        (lambda ts, cb: run_processes(ts, n, suite.run_timeout_s, cb))
+    try:
+        if experts:
+            if progress:
+                print(f"expert references: {len(experts)} variants", flush=True)
+            runner(experts, expert_done)
+        runner(todo, record)
+    finally:
+        log.close()
+    records = load_records(results)
+    summary = summarize(records, resolved)
+    prev = json.loads(Path(previous).read_text()) if previous else None
+    _worst_reports(out, records, suite)
+    write_suite_report(out, records, summary, prev)
+    return summary
+
+
+def _worst_reports(out: Path, records: list[dict], suite: Suite) -> None:
+    """Full per-run reports (with replay) for each planner's worst runs, drawn from their logs."""
+    from cosim.report import regenerate
+
+    if not suite.keep_logs or suite.worst_reports == 0:
+        return
+    ok = [r for r in records if r["status"] == "ok"]
+    for planner in sorted({r["planner"] for r in ok}):
+        mine = sorted((r for r in ok if r["planner"] == planner),
+                      key=lambda r: (-r["metrics"].get("takeover_count", 0), r["metrics"].get("nuplan_score", 1.0), r["run_id"]))
+        for r in mine[:suite.worst_reports]:
+            run_dir = out / r["run_dir"]
+            if (run_dir / "log.npz").exists() and not (run_dir / "report.html").exists():
+                regenerate(run_dir)
+
+
+def throughput(records: list[dict], wall_s: float) -> float:
+    """Simulated seconds per wall second of a set of finished runs."""
+    sim = sum(r.get("sim_s", 0.0) for r in records if r["status"] == "ok")
+    return sim / wall_s if wall_s > 0 else math.nan

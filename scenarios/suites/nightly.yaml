@@ -1,0 +1,26 @@
+# The nightly stress suite: randomized variants of every scenario family for DriveIRL with and
+# without its safety filter, IDM and constant speed (516 runs). About 2-3 hours on 2 cores
+# (see docs/suite.md for measured throughput); .github/workflows/nightly.yml runs it on a
+# schedule and publishes the report. Compare with the previous night: --compare PREV/summary.json
+name: nightly
+seed: 2026
+workers: 2
+run_timeout_s: 1800
+worst_reports: 5
+overrides: {outputs: {replay: false}}
+planners:
+  - {name: driveirl}
+  - {name: driveirl, label: driveirl_nofilter, options: {safety_filter: false}}
+  - {name: idm}
+  - {name: constant_speed}
+families:
+  - {scenario: ../cut_in.yaml, variants: 14}
+  - {scenario: ../hard_brake.yaml, variants: 14}
+  - {scenario: ../stop_and_go.yaml, variants: 14}
+  - {scenario: ../start_from_stop.yaml, variants: 14}
+  - {scenario: ../pickup_dropoff.yaml, variants: 14}
+  - {scenario: ../pedestrian_crossing.yaml, variants: 14}
+  - {scenario: ../turn_right.yaml, variants: 14}
+  - {scenario: ../turn_left.yaml, variants: 14}
+  - {scenario: ../dense_traffic.yaml, variants: 14}
+  - {scenario: ../strip_route.yaml, variants: 3}

@@ -1,0 +1,17 @@
+# CI smoke suite (.ci/run): a few short variants of three families for the three planner kinds;
+# at most about 3 minutes on 2 cores. Checks the whole suite path: workers, results.jsonl,
+# summary.json and the takeover-rate report.
+name: smoke
+seed: 7
+workers: 2
+run_timeout_s: 300
+worst_reports: 1
+overrides: {duration_s: 8.0, warmup_s: 20.0}
+planners:
+  - {name: driveirl}
+  - {name: idm}
+  - {name: constant_speed}
+families:
+  - {scenario: ../cut_in.yaml, variants: 1}
+  - {scenario: ../hard_brake.yaml, variants: 1}
+  - {scenario: ../pedestrian_crossing.yaml, variants: 1, overrides: {duration_s: 16.0}}

@@ -1,0 +1,97 @@
+"""The stress suite end to end (real SUMO in worker processes): faults become error records and
+the other runs finish; a killed-then-resumed suite, 1 or 2 workers and the Ray backend all give
+the same summary.json."""
+from __future__ import annotations
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from cosim.cli import main
+from cosim.suite import SuiteError, load_suite
+from cosim.suite_report import load_records
+
+TINY = "tests/suites/tiny.yaml"
+
+
+def _summary(out: Path) -> str:
+    return (out / "summary.json").read_text()
+
+
+@pytest.fixture(scope="module")
+def uninterrupted(tmp_path_factory) -> Path:
+    out = tmp_path_factory.mktemp("suite") / "a"
+    assert main(["suite", TINY, "--out", str(out), "--workers", "2"]) == 0
+    return out
+
+
+def test_the_suite_writes_its_records_and_report(uninterrupted):
+    recs = load_records(uninterrupted / "results.jsonl")
+    assert len(recs) == 6 and all(r["status"] == "ok" for r in recs)
+    assert {r["planner"] for r in recs} == {"idm", "constant_speed"}
+    for name in ("summary.json", "report.md", "report.html"):
+        assert (uninterrupted / name).is_file()
+    s = json.loads(_summary(uninterrupted))
+    assert s["totals"]["runs"] == 6 and s["totals"]["error_runs"] == 0
+    # constant speed drives into the braking lead: taken over (and counted), IDM is not
+    assert s["planners"]["constant_speed"]["takeovers"] >= 3 and s["planners"]["idm"]["takeovers"] == 0
+
+
+def test_killed_then_resumed_on_one_worker_gives_the_same_summary(uninterrupted, tmp_path):
+    out = tmp_path / "b"
+    proc = subprocess.Popen([sys.executable, "-m", "cosim.cli", "suite", TINY, "--out", str(out), "--workers", "2"],
+                            start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
+    results = out / "results.jsonl"
+    deadline = time.monotonic() + 120
+    while time.monotonic() < deadline and not (results.exists() and results.read_text().count("\n") >= 2):
+        time.sleep(0.1)
+    os.killpg(proc.pid, signal.SIGKILL)  # the suite and its workers, mid-way
+    proc.wait()
+    n_before = len(load_records(results))
+    assert 2 <= n_before < 6 and not (out / "summary.json").exists()
+    assert main(["suite", TINY, "--out", str(out)]) == 2  # refuses to overwrite without --resume
+    assert main(["suite", TINY, "--out", str(out), "--resume", "--workers", "1"]) == 0
+    assert len(load_records(results)) == 6
+    assert _summary(out) == _summary(uninterrupted)
+
+
+def test_the_ray_backend_gives_the_same_summary(uninterrupted, tmp_path):
+    pytest.importorskip("ray")
+    out = tmp_path / "ray"
+    assert main(["suite", TINY, "--out", str(out), "--backend", "ray", "--workers", "2"]) == 0
+    assert _summary(out) == _summary(uninterrupted)
+
+
+def test_faults_are_error_records_and_the_other_runs_finish(tmp_path):
+    out = tmp_path / "faults"
+    assert main(["suite", "tests/suites/faults.yaml", "--out", str(out)]) == 0
+    recs = {r["planner"]: r for r in load_records(out / "results.jsonl")}
+    assert recs["idm"]["status"] == "ok" and recs["idm"]["metrics"]["distance_m"] > 10.0
+    assert recs["raises"]["status"] == "error" and "planner exploded" in recs["raises"]["error"]
+    assert recs["dies"]["status"] == "error" and "worker process died" in recs["dies"]["error"]
+    assert recs["hangs"]["status"] == "error" and "timed out after 15 s" in recs["hangs"]["error"]
+    s = json.loads(_summary(out))
+    assert {e["planner"] for e in s["errors"]} == {"raises", "dies", "hangs"}
+    assert main(["suite", "tests/suites/faults.yaml", "--out", str(out), "--fail-on-error", "--resume"]) == 1
+
+
+@pytest.mark.parametrize("text, where", [
+    ("name: x\nplanners: []\nfamilies: [{scenario: a.yaml, variants: 1}]\n", "field 'planners'"),
+    ("name: x\nplanners: [{name: idm}]\nfamilies: [{scenario: nope.yaml, variants: 1}]\n", "field 'families.0.scenario'"),
+    ("name: x\nplanners: [{name: idm}, {name: idm}]\nfamilies: [{scenario: scenarios/cut_in.yaml, variants: 1}]\n", "labels must be unique"),
+    ("name: x\nplanners: [{name: idm}]\nfamilies: [{scenario: scenarios/cut_in.yaml, variants: 1, overrides: {duration_s: -1}}]\n", "field 'families.0'"),
+])
+def test_bad_suites_are_one_line_errors(tmp_path, text, where, capsys):
+    p = tmp_path / "bad.yaml"  # scenario paths fall back to the working directory
+    p.write_text(text)
+    with pytest.raises(SuiteError, match=where):
+        load_suite(p)
+    assert main(["suite", str(p), "--out", str(tmp_path / "x")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert err.count("\n") == 0 and str(p) in err
