@@ -71,6 +71,19 @@ def _cmd_suite(args) -> int:
     return 0
 
 
+def _cmd_bench_suite(args) -> int:
+    import json
+    import tempfile
+
+    from cosim.suite import bench_suite
+
+    out = Path(args.out) if args.out else Path(tempfile.mkdtemp(prefix="cosim_bench_suite_"))
+    rows = bench_suite(args.suite, args.workers, out)
+    for r in rows:
+        print(json.dumps(r))
+    return 0
+
+
 def suite_table(summary: dict) -> str:
     rows = [("planner", "runs", "errors", "km", "takeovers", "per 100 km", "collision rate", "nuPlan")]
     for name, g in sorted(summary.get("planners", {}).items()):
@@ -126,6 +139,11 @@ def build_parser() -> argparse.ArgumentParser:
     su.add_argument("--compare", help="a previous suite's summary.json: flag significant regressions")
     su.add_argument("--fail-on-error", action="store_true", help="exit 1 when any run ended in an error (CI)")
     su.set_defaults(func=_cmd_suite)
+    bs = sub.add_parser("bench-suite", help="suite throughput (simulated s per wall s) with 1 and 2 workers")
+    bs.add_argument("suite", help="suite YAML, e.g. scenarios/suites/smoke.yaml")
+    bs.add_argument("--workers", type=int, nargs="+", default=[1, 2], help="worker counts to time (default: 1 2)")
+    bs.add_argument("--out", help="scratch folder (default: a new temporary folder)")
+    bs.set_defaults(func=_cmd_bench_suite)
     n = sub.add_parser("networks", help="network tools")
     nsub = n.add_subparsers(dest="networks_command", required=True)
     b = nsub.add_parser("build", help="rebuild every network from its plain-XML sources")

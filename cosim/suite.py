@@ -414,3 +414,35 @@ def throughput(records: list[dict], wall_s: float) -> float:
     """Simulated seconds per wall second of a set of finished runs."""
     sim = sum(r.get("sim_s", 0.0) for r in records if r["status"] == "ok")
     return sim / wall_s if wall_s > 0 else math.nan
+
+
+def bench_suite(path: str | Path, worker_counts: Iterable[int], out: Path) -> list[dict]:
+    """Suite throughput [simulated s per wall s] for each worker count (process backend).
+
+    The expert references are computed once, untimed, and shared; each count then runs every
+    planner run of the suite from scratch (worker start-up included) into ``out/w<N>``.
+    """
+    suite, files = load_suite(path)
+    out = Path(out)
+    experts, _ = make_tasks(suite, files, out / "shared")
+    run_processes(experts, max(worker_counts), suite.run_timeout_s, lambda rec: None)
+    rows = []
+    for n in worker_counts:
+        folder = out / f"w{n}"
+        folder.mkdir(parents=True, exist_ok=True)
+        (folder / "cache").mkdir(exist_ok=True)
+        link = folder / "cache" / "expert"
+        if not link.exists():
+            link.symlink_to((out / "shared" / "cache" / "expert").resolve())
+        _, runs = make_tasks(suite, files, folder)
+        records: list[dict] = []
+        t0 = time.perf_counter()
+        run_processes(runs, n, suite.run_timeout_s, records.append)
+        wall = time.perf_counter() - t0
+        rows.append({"workers": n, "runs": len(records), "errors": sum(r["status"] == "error" for r in records),
+                     "sim_s": round(sum(r.get("sim_s", 0.0) for r in records if r["status"] == "ok"), 1),
+                     "wall_s": round(wall, 2), "sim_s_per_wall_s": round(throughput(records, wall), 2)})
+    base = rows[0]["sim_s_per_wall_s"]
+    for r in rows:
+        r["speedup"] = round(r["sim_s_per_wall_s"] / base, 2) if base else None
+    return rows
