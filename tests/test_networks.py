@@ -61,6 +61,14 @@ def _blvd_edges(meta):
     return meta["boulevard"]["nb_edges"] + meta["boulevard"]["sb_edges"]
 
 
+def _turn_edges(meta) -> set[str]:
+    return {t["edge"] for t in meta.get("turnarounds", [])}
+
+
+def _uses_turnaround(meta, route: str) -> bool:
+    return bool(set(meta["routes"][route]) & _turn_edges(meta))
+
+
 def _connected(net, a: str, b: str) -> bool:
     return net.getEdge(b) in net.getEdge(a).getOutgoing()
 
@@ -212,7 +220,8 @@ def test_no_road_lane_allows_pedestrians(net):
 
 def test_median_separates_the_carriageways(net, meta):
     nb, sb = meta["boulevard"]["nb_edges"], meta["boulevard"]["sb_edges"]
-    # no lane connection from one direction to the other anywhere (no U-turns, no gaps in the median)
+    # no lane connection from one direction to the other anywhere (no U-turns, no gaps in the
+    # median); the only way round is a turnaround bulb beyond a corridor end (test_turnarounds)
     for a in nb:
         assert not any(o.getID() in sb for o in net.getEdge(a).getOutgoing())
     for a in sb:
@@ -256,6 +265,8 @@ def test_left_turn_pockets(net, meta):
 def test_middle_lane_chain_of_ego_routes(net, meta):
     for ego in meta["ego_routes"]:
         edges = meta["routes"][ego["route"]]
+        if _uses_turnaround(meta, ego["route"]):
+            continue  # lane 3 -> turnaround lane 0 -> lane 3: test_loop_routes_build_without_lane_change
         chain = _lane_chain(net, edges, ego["start_lane_index"])
         assert chain == ego["lanes"]
         # the harness follows lane connections: exactly one straight successor on the route
@@ -263,6 +274,155 @@ def test_middle_lane_chain_of_ego_routes(net, meta):
             succ = [c.getToLane().getID() for c in net.getLane(lid).getOutgoing()
                     if c.getTo().getID() == nxt.rsplit("_", 1)[0]]
             assert succ == [nxt]
+
+
+# ------------------------------------------------------------------------------------------
+# strip: turnarounds at the corridor ends
+# ------------------------------------------------------------------------------------------
+def _curvature_radii(shape, k: int = 3):
+    """Radius [m] of the circle through shape points i, i + k, i + 2k (k > 1 smooths the 1 cm
+    rounding of the net's coordinates)."""
+    import math
+
+    out = []
+    for (ax, ay), (bx, by), (cx, cy) in zip(shape[:-2 * k], shape[k:-k], shape[2 * k:]):
+        cross = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
+        abc = math.dist((ax, ay), (bx, by)) * math.dist((bx, by), (cx, cy)) * math.dist((ax, ay), (cx, cy))
+        out.append(math.inf if abs(cross) < 1e-9 else abc / (2.0 * abs(cross)))
+    return out
+
+
+def test_turnarounds(net, meta):
+    nb, sb = meta["boulevard"]["nb_edges"], meta["boulevard"]["sb_edges"]
+    turns = {t["name"]: t for t in meta["turnarounds"]}
+    assert set(turns) == {"north", "south"}
+    ends = {"north": (nb[-1], sb[0]), "south": (sb[-1], nb[0])}
+    y_end = {"north": meta["coordinates"]["corridor_y"][1], "south": meta["coordinates"]["corridor_y"][0]}
+    for name, t in turns.items():
+        e_in, e_out = ends[name]
+        assert (t["from_lane"], t["to_lane"]) == (f"{e_in}_3", f"{e_out}_3")
+        edge = net.getEdge(t["edge"])
+        # one road lane, no sidewalk, slow
+        assert [ln.getID() for ln in edge.getLanes()] == [f"{t['edge']}_0"]
+        lane = edge.getLane(0)
+        assert lane.allows("passenger") and not lane.allows("pedestrian")
+        assert lane.getSpeed() == pytest.approx(t["speed_limit_mps"]) and lane.getSpeed() <= 6.0
+        assert 30.0 <= lane.getLength() <= 80.0
+        # only the median-side through lane 3 leaves onto it, and it joins lane 3 of the other side
+        into = [(c.getFromLane().getID(), c.getToLane().getID()) for cs in net.getEdge(e_in).getOutgoing().values()
+                for c in cs]
+        assert into == [(t["from_lane"], lane.getID())]
+        out = [(c.getFromLane().getID(), c.getToLane().getID()) for cs in edge.getOutgoing().values() for c in cs]
+        assert out == [(lane.getID(), t["to_lane"])]
+        assert [e.getID() for e in edge.getIncoming() if e.getFunction() == ""] == [e_in]
+        assert [e.getID() for e in net.getEdge(e_out).getIncoming() if e.getFunction() == ""] == [t["edge"]]
+        # a U-turn of radius 8-10 m (plus gentler ease arcs), beyond the corridor end
+        shape = lane.getShape()
+        radii = _curvature_radii(shape)
+        assert 8.0 <= min(radii) <= 10.0 and t["radius_m"] == pytest.approx(min(radii), abs=0.3)
+        sign = 1.0 if name == "north" else -1.0
+        assert all(sign * (y - y_end[name]) >= 0.0 for _, y in shape), "the bulb lies beyond the end"
+        (x0, _), (x1, _) = shape[0], shape[-1]
+        assert x0 * x1 < 0, "it joins the other carriageway"
+        # it turns the car round: heading in +-y at both ends, opposite
+        (ax, ay), (bx, by) = shape[0], shape[1]
+        (cx, cy), (dx, dy) = shape[-2], shape[-1]
+        assert sign * (by - ay) > 0 and sign * (dy - cy) < 0
+    # background routes are unaffected: only the loop routes use a turnaround
+    loops = {r for r in meta["routes"] if _uses_turnaround(meta, r)}
+    assert loops == {"strip_loop", "strip_loop_sb"}
+    for name, edges in meta["routes"].items():
+        if name not in loops:
+            assert edges[-1] in (nb[-1], sb[-1]) or not edges[-1].startswith(("nb_", "sb_")), name
+    assert meta["routes"]["strip_loop"] == nb + [turns["north"]["edge"]] + sb
+    assert meta["routes"]["strip_loop_sb"] == sb + [turns["south"]["edge"]] + nb
+
+
+def test_loop_routes_build_without_lane_change(strip, meta):
+    import numpy as np
+
+    from cosim.sumo.mapping import RouteError, build_route, load_net_map
+
+    net_map = load_net_map(str(strip.net))
+    loops = [e for e in meta["ego_routes"] if _uses_turnaround(meta, e["route"])]
+    assert {e["name"] for e in loops} == {"strip_loop", "strip_loop_sb"}
+    for ego in loops:
+        edges = meta["routes"][ego["route"]]
+        assert ego["start_lane_index"] == 3
+        route = build_route(net_map, edges, ego["start_lane_index"])
+        normal = [lid for lid in route.lane_ids if not lid.startswith(":")]
+        assert normal == ego["lanes"]
+        # every lane of the chain is the one successor of the previous one on the route
+        for a, b in zip(route.lane_ids[:-1], route.lane_ids[1:]):
+            outs = net_map.net.getLane(a).getOutgoing()
+            assert b in {c.getViaLaneID() for c in outs} | {c.getToLane().getID() for c in outs}, (a, b)
+        # continuous centreline, the whole corridor and back: ~2 x 2600 m, ending where it began
+        steps = np.linalg.norm(np.diff(route.centerline, axis=0), axis=1)
+        assert steps.max() < 0.6
+        assert 5200.0 <= route.s[-1] <= 5300.0
+        assert abs(route.centerline[0][1] - route.centerline[-1][1]) < 1.0
+        assert abs(route.centerline[0][0] + route.centerline[-1][0]) < 0.5  # mirrored lane 3
+        assert route.speed_limit.min() == pytest.approx(5.6)
+        # from the middle lane the turnaround cannot be reached without a lane change
+        with pytest.raises(RouteError, match="does not connect"):
+            build_route(net_map, edges, 2)
+
+
+def test_strip_loop_libsumo_smoke(net, meta, strip, tmp_path):
+    """SUMO drives each loop route on lane 3 without a lane change, among background traffic on
+    the boulevard and across it, with pedestrians: it arrives, 0 teleports, 0 collisions."""
+    import libsumo
+
+    loops = {f"ego_{e['name']}": e for e in meta["ego_routes"] if _uses_turnaround(meta, e["route"])}
+    bg = ["nb_through", "sb_through"] + [f"{x['name']}_{d}_through" for x in meta["intersections"]
+                                         for d in ("eb", "wb")]
+    rou = ['<routes>', '    <vType id="car" vClass="passenger"/>',
+           '    <vType id="ego" vClass="passenger" sigma="0"/>']
+    for name in bg + [e["route"] for e in loops.values()]:
+        rou.append(f'    <route id="{name}" edges="{" ".join(meta["routes"][name])}"/>')
+    for name in bg:
+        rou.append(f'    <flow id="f_{name}" type="car" route="{name}" begin="0" end="300" period="15" '
+                   f'departLane="best" departSpeed="max"/>')
+    for name, (a, b) in meta["pedestrian_routes"].items():
+        dep, arr = _walk_positions(net, a, b)
+        rou.append(f'    <personFlow id="p_{name}" begin="0" end="300" period="30" departPos="{dep:.1f}">'
+                   f'<walk edges="{a} {b}" arrivalPos="{arr:.1f}"/></personFlow>')
+    for v, ego in loops.items():
+        rou.append(f'    <vehicle id="{v}" type="ego" route="{ego["route"]}" depart="5" '
+                   f'departLane="{ego["start_lane_index"]}" departSpeed="max"/>')
+    rou.append("</routes>")
+    path = tmp_path / "loop.rou.xml"
+    path.write_text("\n".join(rou) + "\n")
+    turn_edges = _turn_edges(meta)
+    lanes, turn_speed, arrived = defaultdict(set), defaultdict(float), {}  # turn_speed: v / allowed
+    collisions = 0
+    libsumo.start(["sumo", "-n", str(strip.net), "-r", str(path), *SUMO_OPTS])
+    try:
+        while libsumo.simulation.getTime() < 900.0 and len(arrived) < len(loops):
+            libsumo.simulationStep()
+            for v in libsumo.simulation.getDepartedIDList():
+                if v in loops:
+                    libsumo.vehicle.setLaneChangeMode(v, 0)
+            for v in libsumo.simulation.getArrivedIDList():
+                if v in loops:
+                    arrived[v] = libsumo.simulation.getTime()
+            for v in set(loops) & set(libsumo.vehicle.getIDList()):
+                lid = libsumo.vehicle.getLaneID(v)
+                if not lid.startswith(":"):
+                    lanes[v].add(lid)
+                if libsumo.vehicle.getRoadID(v) in turn_edges:  # relative to its own limit
+                    rel = libsumo.vehicle.getSpeed(v) / libsumo.vehicle.getAllowedSpeed(v)
+                    turn_speed[v] = max(turn_speed[v], rel)
+            collisions += len(libsumo.simulation.getCollisions())
+            assert libsumo.simulation.getStartingTeleportNumber() == 0
+    finally:
+        libsumo.close()
+    assert set(arrived) == set(loops), f"loop vehicles arrived: {arrived}"
+    for v, ego in loops.items():
+        assert lanes[v] == set(ego["lanes"]), f"{v} left its lane chain"
+        assert 0.0 < turn_speed[v] <= 1.01, f"{v}: {turn_speed[v]:.2f} x its limit on the turnaround"
+        assert arrived[v] - 5.0 < 700.0  # 5.3 km with 8 signals
+    assert collisions == 0
 
 
 # ------------------------------------------------------------------------------------------
@@ -452,16 +612,19 @@ def _strip_routes_xml(net, meta) -> str:
            '    <vType id="ego" vClass="passenger" sigma="0"/>']
     for name, edges in meta["routes"].items():
         rou.append(f'    <route id="{name}" edges="{" ".join(edges)}"/>')
+    # the loop routes (whole corridor and back, ~450 s) have their own smoke test
     # everything departs in [0, 40] s, sorted by departure time
     for name, (a, b) in meta["pedestrian_routes"].items():
         dep, arr = _walk_positions(net, a, b)
         rou.append(f'    <personFlow id="p_{name}" begin="0" end="40" period="20" departPos="{dep:.1f}">'
                    f'<walk edges="{a} {b}" arrivalPos="{arr:.1f}"/></personFlow>')
     for name in meta["routes"]:
-        if name not in meta["hotel_routes"]:
+        if name not in meta["hotel_routes"] and not _uses_turnaround(meta, name):
             rou.append(f'    <flow id="f_{name}" type="car" route="{name}" begin="0" end="40" period="20" '
                        f'departLane="best" departSpeed="max"/>')
     for ego in meta["ego_routes"]:
+        if _uses_turnaround(meta, ego["route"]):
+            continue
         rou.append(f'    <vehicle id="ego_{ego["name"]}" type="ego" route="{ego["route"]}" depart="2" '
                    f'departLane="{ego["start_lane_index"]}" departSpeed="max"/>')
     for name, bay in meta["hotel_routes"].items():
@@ -476,9 +639,9 @@ def test_strip_libsumo_smoke(net, meta, strip, tmp_path):
 
     rou = tmp_path / "smoke.rou.xml"
     rou.write_text(_strip_routes_xml(net, meta))
-    flows = {f"f_{n}" for n in meta["routes"] if n not in meta["hotel_routes"]}
+    flows = {f"f_{n}" for n in meta["routes"] if n not in meta["hotel_routes"] and not _uses_turnaround(meta, n)}
     bays = {f"bay_{n}" for n in meta["hotel_routes"]}
-    egos = {f"ego_{e['name']}": e for e in meta["ego_routes"]}
+    egos = {f"ego_{e['name']}": e for e in meta["ego_routes"] if not _uses_turnaround(meta, e["route"])}
     peds = {f"p_{n}" for n in meta["pedestrian_routes"]}
     arrived, parked, unparked, ped_arrived = Counter(), set(), set(), Counter()
     ped_crossings = defaultdict(set)

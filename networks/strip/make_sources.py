@@ -36,6 +36,67 @@ HOTEL_E = {"in": 620.0, "out": 780.0, "depth": 50.0}  # east side, northbound fr
 HOTEL_W = {"in": 1430.0, "out": 1270.0, "depth": 50.0}  # west side, southbound frontage
 MIDBLOCK_Y = 1200.0  # unsignalized mid-block crosswalk south of hotel W
 
+# Turnarounds at the corridor ends: one-lane "bulb" edges beyond the end of the boulevard from the
+# leftmost (median-side) through lane 3 of one carriageway into lane 3 of the other, so that one
+# ego route can drive the whole corridor and back. The lane-3 centres are only 2 * LANE3_X =
+# 9.2 m apart, less than a 9 m radius U-turn needs, so each bulb swings out first: a right arc
+# (TURN_R_EASE) leaves lane 3, a left loop (TURN_R) around a centre on the axis turns the car
+# round, and a mirrored right arc joins the other lane 3. Drivable at TURN_SPEED (lateral
+# acceleration v^2 / TURN_R = 3.5 m/s^2 on the loop, 2.6 m/s^2 on the ease arcs).
+LANE3_X = MEDIAN_HALF + 0.5 * LANE_W  # [m] |x| of the lane-3 centreline (4.6)
+TURN_R = 9.0  # [m] radius of the loop
+TURN_R_EASE = 12.0  # [m] radius of the entry / exit arcs
+TURN_SPEED = 5.6  # [m/s] 20 km/h, like the driveways
+# end -> (edge id, from node, to node, incoming boulevard edge, outgoing boulevard edge)
+TURNAROUNDS = {
+    "north": ("uturn_north", "nb_end", "sb_start", "nb_north", "sb_north"),
+    "south": ("uturn_south", "sb_end", "nb_start", "sb_south", "nb_south"),
+}
+TURN_LANE = 3  # boulevard lane index the turnarounds leave from and join
+
+
+TURN_JUNCTION_DEPTH = 4.0  # [m] the junction where a turnaround leaves / joins lies beyond the end
+
+
+def end_junction_shape(node: str) -> str:
+    """Explicit shape of a corridor-end junction: a trapezoid beyond the end line, from the
+    full carriageway width at the end of the boulevard edge to the turnaround lane. With it the
+    boulevard lanes keep ending (or starting) exactly at y = 0 / CORRIDOR_END (netconvert's
+    guessed shape would cut them back by about 4 m)."""
+    sx = 1.0 if node in ("nb_end", "nb_start") else -1.0  # east (NB) or west (SB) carriageway
+    y0, sy = (CORRIDOR_END, 1.0) if node in ("nb_end", "sb_start") else (0.0, -1.0)
+    outer = MEDIAN_HALF + 3 * LANE_W + SIDEWALK_W
+    d = TURN_JUNCTION_DEPTH
+    pts = [(MEDIAN_HALF, 0.0), (outer, 0.0), (LANE3_X + LANE_W, d), (MEDIAN_HALF + 0.5, d)]
+    return " ".join(f"{sx * x:.2f},{y0 + sy * y:.2f}" for x, y in pts)
+
+
+def turnaround_shape(end: str, step_deg: float = 7.5) -> list[tuple[float, float]]:
+    """Centreline of a turnaround bulb (spreadType center): starts on the lane-3 centre of the
+    incoming carriageway at the corridor end, ends on the lane-3 centre of the other one."""
+    import math
+
+    a, r, R = LANE3_X, TURN_R_EASE, TURN_R
+    # local frame: enter at (a, 0) heading +v, leave at (-a, 0) heading -v, bulb toward +v
+    h = math.sqrt((r + R) ** 2 - (a + r) ** 2)  # loop centre (0, h); ease centres (+-(a + r), 0)
+    phi = math.atan2(h, a + r)  # angle turned on each ease arc
+    pts = []
+
+    def arc(cx, cy, rad, t0, t1):
+        n = max(2, int(math.ceil(abs(math.degrees(t1 - t0)) / step_deg)) + 1)
+        for i in range(n):
+            t = t0 + (t1 - t0) * i / (n - 1)
+            p = (cx + rad * math.cos(t), cy + rad * math.sin(t))
+            if not pts or math.dist(pts[-1], p) > 1e-6:
+                pts.append(p)
+
+    arc(a + r, 0.0, r, math.pi, math.pi - phi)  # ease right (clockwise)
+    arc(0.0, h, R, -phi, math.pi + phi)  # loop left (counter-clockwise)
+    arc(-(a + r), 0.0, r, phi, 0.0)  # ease right onto the other carriageway
+    if end == "north":
+        return [(u, CORRIDOR_END + v) for u, v in pts]
+    return [(-u, -v) for u, v in pts]  # rotated by 180 degrees about the south end
+
 
 def nodes():
     n = []  # (id, x, y, type)
@@ -45,10 +106,11 @@ def nodes():
         n.append((f"{name}_sbp", -CARRIAGEWAY_C, y + POCKET_LEN, "priority"))
         n.append((f"{name}_west", -CROSS_HALF, y, "dead_end"))
         n.append((f"{name}_east", CROSS_HALF, y, "dead_end"))
-    n.append(("nb_start", CARRIAGEWAY_C, 0.0, "dead_end"))
-    n.append(("nb_end", CARRIAGEWAY_C, CORRIDOR_END, "dead_end"))
-    n.append(("sb_start", -CARRIAGEWAY_C, CORRIDOR_END, "dead_end"))
-    n.append(("sb_end", -CARRIAGEWAY_C, 0.0, "dead_end"))
+    # corridor ends: priority nodes, where a turnaround leaves / joins the boulevard
+    n.append(("nb_start", CARRIAGEWAY_C, 0.0, "priority"))
+    n.append(("nb_end", CARRIAGEWAY_C, CORRIDOR_END, "priority"))
+    n.append(("sb_start", -CARRIAGEWAY_C, CORRIDOR_END, "priority"))
+    n.append(("sb_end", -CARRIAGEWAY_C, 0.0, "priority"))
     d = HOTEL_E["depth"]
     n.append(("hotelE_in", CARRIAGEWAY_C, HOTEL_E["in"], "priority"))
     n.append(("hotelE_out", CARRIAGEWAY_C, HOTEL_E["out"], "priority"))
@@ -121,6 +183,9 @@ def edges():
         e.append((f"{name}_west_out", name, f"{name}_west", "cross", {}))
         e.append((f"{name}_east_in", f"{name}_east", name, "cross", {}))
         e.append((f"{name}_east_out", name, f"{name}_east", "cross", {}))
+    for end, (eid, a, b, _, _) in TURNAROUNDS.items():
+        shape = " ".join(f"{x:.2f},{y:.2f}" for x, y in turnaround_shape(end))
+        e.append((eid, a, b, "turnaround", {"shape": shape, "spreadType": "center"}))
     for h in ("hotelE", "hotelW"):
         e.append((f"{h}_entry", f"{h}_in", f"{h}_a", "driveway", {}))
         e.append((f"{h}_porte", f"{h}_a", f"{h}_b", "driveway", {}))
@@ -139,8 +204,10 @@ def write(out: Path = HERE):
     """The netconvert inputs: nodes, edges, connections, traffic-light programs."""
     lines = [HEADER, '<nodes xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" '
              'xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/nodes_file.xsd">']
+    ends = {n for _, a, b, _, _ in TURNAROUNDS.values() for n in (a, b)}
     for nid, x, y, t in nodes():
-        lines.append(f'    <node {_attrs({"id": nid, "x": f"{x:.2f}", "y": f"{y:.2f}", "type": t})}/>')
+        extra = {"shape": end_junction_shape(nid)} if nid in ends else {}
+        lines.append(f'    <node {_attrs({"id": nid, "x": f"{x:.2f}", "y": f"{y:.2f}", "type": t, **extra})}/>')
     lines.append("</nodes>\n")
     (out / "strip.nod.xml").write_text("\n".join(lines))
 
@@ -217,12 +284,16 @@ def write_tls(out: Path = HERE):
 def write_connections(out: Path = HERE):
     """Netconvert's guessed lane-to-lane connections are what we want (right turn + through on
     the curb lane, straight lane i -> lane i, left turns only from the pocket); here only the
-    mid-block crosswalk is added, one crossing per carriageway with the median as refuge."""
+    mid-block crosswalk is added, one crossing per carriageway with the median as refuge, and
+    the turnarounds, which leave from and join lane 3 only (the curb and middle lanes end)."""
     lines = [HEADER, '<connections xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" '
              'xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/connections_file.xsd">',
              '    <crossing node="midblock" edges="nb_harmon_mid" priority="1" width="4.00"/>',
-             '    <crossing node="midblock" edges="sb_mid_harmon" priority="1" width="4.00"/>',
-             "</connections>\n"]
+             '    <crossing node="midblock" edges="sb_mid_harmon" priority="1" width="4.00"/>']
+    for eid, _, _, e_in, e_out in TURNAROUNDS.values():
+        lines.append(f'    <connection from="{e_in}" to="{eid}" fromLane="{TURN_LANE}" toLane="0"/>')
+        lines.append(f'    <connection from="{eid}" to="{e_out}" fromLane="0" toLane="{TURN_LANE}"/>')
+    lines.append("</connections>\n")
     (out / "strip.con.xml").write_text("\n".join(lines))
 
 
@@ -299,6 +370,10 @@ def routes():
     r["hotelW_curb"] = list(sb)
     i = sb.index("sb_hotelW")
     r["hotelW_porte"] = sb[:i] + ["hotelW_entry", "hotelW_porte", "hotelW_exit"] + sb[i + 1:]
+    # the whole corridor and back (lane 3 all the way, over a turnaround); background routes
+    # above still end at the corridor ends
+    r["strip_loop"] = nb + [TURNAROUNDS["north"][0]] + sb
+    r["strip_loop_sb"] = sb + [TURNAROUNDS["south"][0]] + nb
     return r
 
 
@@ -365,11 +440,22 @@ def write_meta(out: Path = HERE):
                   "name": name} for b, e, ln, a, z, c, name in BAYS],
         "pedestrian_routes": pedestrian_routes(),
         "sidewalk_routes": dict(SIDEWALK_ROUTES),
+        "turnarounds": [
+            {"name": end, "edge": eid, "from_node": a, "to_node": b,
+             "from_lane": f"{e_in}_{TURN_LANE}", "to_lane": f"{e_out}_{TURN_LANE}",
+             "radius_m": TURN_R, "ease_radius_m": TURN_R_EASE, "speed_limit_mps": TURN_SPEED}
+            for end, (eid, a, b, e_in, e_out) in TURNAROUNDS.items()],
         "ego_routes": [
             {"name": "nb_through", "route": "nb_through", "start_lane_index": MIDDLE_LANE,
              "lanes": [f"{e}_{MIDDLE_LANE}" for e in nb]},
             {"name": "sb_through", "route": "sb_through", "start_lane_index": MIDDLE_LANE,
              "lanes": [f"{e}_{MIDDLE_LANE}" for e in sb]},
+            {"name": "strip_loop", "route": "strip_loop", "start_lane_index": TURN_LANE,
+             "lanes": [f"{e}_{TURN_LANE}" for e in nb] + [f"{TURNAROUNDS['north'][0]}_0"]
+             + [f"{e}_{TURN_LANE}" for e in sb]},
+            {"name": "strip_loop_sb", "route": "strip_loop_sb", "start_lane_index": TURN_LANE,
+             "lanes": [f"{e}_{TURN_LANE}" for e in sb] + [f"{TURNAROUNDS['south'][0]}_0"]
+             + [f"{e}_{TURN_LANE}" for e in nb]},
         ],
     }
     text = "# generated by make_sources.py; edit that script, not this file\n"

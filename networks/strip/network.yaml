@@ -111,6 +111,16 @@ routes:
   hotelW_porte: [sb_north, sb_sands_pocket, sb_sands_flamingo, sb_flamingo_pocket, sb_flamingo_hotelW,
     hotelW_entry, hotelW_porte, hotelW_exit, sb_hotelW_mid, sb_mid_harmon, sb_harmon_pocket, sb_harmon_tropicana,
     sb_tropicana_pocket, sb_south]
+  strip_loop: [nb_south, nb_tropicana_pocket, nb_tropicana_hotelE, nb_hotelE, nb_hotelE_harmon, nb_harmon_pocket,
+    nb_harmon_mid, nb_mid_flamingo, nb_flamingo_pocket, nb_flamingo_sands, nb_sands_pocket, nb_north,
+    uturn_north, sb_north, sb_sands_pocket, sb_sands_flamingo, sb_flamingo_pocket, sb_flamingo_hotelW,
+    sb_hotelW, sb_hotelW_mid, sb_mid_harmon, sb_harmon_pocket, sb_harmon_tropicana, sb_tropicana_pocket,
+    sb_south]
+  strip_loop_sb: [sb_north, sb_sands_pocket, sb_sands_flamingo, sb_flamingo_pocket, sb_flamingo_hotelW,
+    sb_hotelW, sb_hotelW_mid, sb_mid_harmon, sb_harmon_pocket, sb_harmon_tropicana, sb_tropicana_pocket,
+    sb_south, uturn_south, nb_south, nb_tropicana_pocket, nb_tropicana_hotelE, nb_hotelE, nb_hotelE_harmon,
+    nb_harmon_pocket, nb_harmon_mid, nb_mid_flamingo, nb_flamingo_pocket, nb_flamingo_sands, nb_sands_pocket,
+    nb_north]
 hotel_routes: {hotelE_curb: bay_hotelE_curb, hotelE_porte: bay_hotelE_porte, hotelW_curb: bay_hotelW_curb,
   hotelW_porte: bay_hotelW_porte}
 bays:
@@ -136,6 +146,11 @@ pedestrian_routes:
 sidewalk_routes:
   walk_east_side_tropicana: [nb_tropicana_pocket, nb_tropicana_hotelE]
   walk_west_side_flamingo: [sb_flamingo_pocket, sb_flamingo_hotelW]
+turnarounds:
+- {name: north, edge: uturn_north, from_node: nb_end, to_node: sb_start, from_lane: nb_north_3, to_lane: sb_north_3,
+  radius_m: 9.0, ease_radius_m: 12.0, speed_limit_mps: 5.6}
+- {name: south, edge: uturn_south, from_node: sb_end, to_node: nb_start, from_lane: sb_south_3, to_lane: nb_south_3,
+  radius_m: 9.0, ease_radius_m: 12.0, speed_limit_mps: 5.6}
 ego_routes:
 - name: nb_through
   route: nb_through
@@ -149,3 +164,19 @@ ego_routes:
   lanes: [sb_north_2, sb_sands_pocket_2, sb_sands_flamingo_2, sb_flamingo_pocket_2, sb_flamingo_hotelW_2,
     sb_hotelW_2, sb_hotelW_mid_2, sb_mid_harmon_2, sb_harmon_pocket_2, sb_harmon_tropicana_2, sb_tropicana_pocket_2,
     sb_south_2]
+- name: strip_loop
+  route: strip_loop
+  start_lane_index: 3
+  lanes: [nb_south_3, nb_tropicana_pocket_3, nb_tropicana_hotelE_3, nb_hotelE_3, nb_hotelE_harmon_3, nb_harmon_pocket_3,
+    nb_harmon_mid_3, nb_mid_flamingo_3, nb_flamingo_pocket_3, nb_flamingo_sands_3, nb_sands_pocket_3,
+    nb_north_3, uturn_north_0, sb_north_3, sb_sands_pocket_3, sb_sands_flamingo_3, sb_flamingo_pocket_3,
+    sb_flamingo_hotelW_3, sb_hotelW_3, sb_hotelW_mid_3, sb_mid_harmon_3, sb_harmon_pocket_3, sb_harmon_tropicana_3,
+    sb_tropicana_pocket_3, sb_south_3]
+- name: strip_loop_sb
+  route: strip_loop_sb
+  start_lane_index: 3
+  lanes: [sb_north_3, sb_sands_pocket_3, sb_sands_flamingo_3, sb_flamingo_pocket_3, sb_flamingo_hotelW_3,
+    sb_hotelW_3, sb_hotelW_mid_3, sb_mid_harmon_3, sb_harmon_pocket_3, sb_harmon_tropicana_3, sb_tropicana_pocket_3,
+    sb_south_3, uturn_south_0, nb_south_3, nb_tropicana_pocket_3, nb_tropicana_hotelE_3, nb_hotelE_3,
+    nb_hotelE_harmon_3, nb_harmon_pocket_3, nb_harmon_mid_3, nb_mid_flamingo_3, nb_flamingo_pocket_3,
+    nb_flamingo_sands_3, nb_sands_pocket_3, nb_north_3]

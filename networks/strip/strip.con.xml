@@ -3,4 +3,8 @@
 <connections xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/connections_file.xsd">
     <crossing node="midblock" edges="nb_harmon_mid" priority="1" width="4.00"/>
     <crossing node="midblock" edges="sb_mid_harmon" priority="1" width="4.00"/>
+    <connection from="nb_north" to="uturn_north" fromLane="3" toLane="0"/>
+    <connection from="uturn_north" to="sb_north" fromLane="0" toLane="3"/>
+    <connection from="sb_south" to="uturn_south" fromLane="3" toLane="0"/>
+    <connection from="uturn_south" to="nb_south" fromLane="0" toLane="3"/>
 </connections>

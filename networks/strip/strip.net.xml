@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T11:21:12.568069+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-13T14:33:26.395701+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -41,11 +41,12 @@
 
 <net version="1.20" junctionCornerDetail="5" walkingareas="true" limitTurnSpeed="5.50" xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/net_file.xsd">
 
-    <location netOffset="0.00,0.00" convBoundary="-250.00,0.00,250.00,2600.00" origBoundary="-250.00,0.00,250.00,2600.00" projParameter="!"/>
+    <location netOffset="0.00,0.00" convBoundary="-250.00,-21.84,250.00,2621.84" origBoundary="-250.00,-21.84,250.00,2621.84" projParameter="!"/>
 
     <type id="boulevard" priority="3" numLanes="3" speed="15.60" disallow="pedestrian" oneway="1" width="3.20" sidewalkWidth="3.00"/>
     <type id="cross" priority="2" numLanes="2" speed="13.90" disallow="pedestrian" oneway="1" width="3.20" sidewalkWidth="2.00"/>
     <type id="driveway" priority="1" numLanes="1" speed="5.60" disallow="pedestrian" oneway="1" width="3.50"/>
+    <type id="turnaround" priority="1" numLanes="1" speed="5.60" disallow="pedestrian" oneway="1" width="3.20"/>
 
     <edge id=":flamingo_0" function="internal">
         <lane id=":flamingo_0_0" index="0" disallow="pedestrian" speed="6.51" length="4.87" width="3.20" shape="-11.00,1609.90 -11.38,1607.67 -12.53,1606.08 -13.10,1605.79"/>
@@ -410,6 +411,12 @@
     <edge id=":midblock_w2" function="walkingarea">
         <lane id=":midblock_w2_0" index="0" allow="pedestrian" speed="2.78" length="6.00" width="4.00" shape="-3.00,1202.00 -3.00,1198.00 3.00,1198.00 3.00,1202.00"/>
     </edge>
+    <edge id=":nb_end_0" function="internal">
+        <lane id=":nb_end_0_0" index="0" disallow="pedestrian" speed="10.60" length="4.11" width="3.20" shape="4.60,2600.00 4.60,2601.22 4.67,2602.05 4.87,2602.86 5.30,2604.00"/>
+    </edge>
+    <edge id=":nb_start_0" function="internal">
+        <lane id=":nb_start_0_0" index="0" disallow="pedestrian" speed="10.60" length="4.11" width="3.20" shape="5.30,-4.00 4.87,-2.86 4.67,-2.05 4.60,-1.22 4.60,0.00"/>
+    </edge>
     <edge id=":sands_0" function="internal">
         <lane id=":sands_0_0" index="0" disallow="pedestrian" speed="6.51" length="4.87" width="3.20" shape="-11.00,2159.90 -11.38,2157.67 -12.53,2156.07 -13.10,2155.79"/>
     </edge>
@@ -535,6 +542,12 @@
     </edge>
     <edge id=":sands_west_w0" function="walkingarea">
         <lane id=":sands_west_w0_0" index="0" allow="pedestrian" speed="2.78" length="14.80" width="2.00" shape="-250.00,2143.60 -250.00,2141.60 -250.00,2158.40 -250.00,2156.40"/>
+    </edge>
+    <edge id=":sb_end_0" function="internal">
+        <lane id=":sb_end_0_0" index="0" disallow="pedestrian" speed="10.60" length="4.11" width="3.20" shape="-4.60,0.00 -4.60,-1.22 -4.67,-2.05 -4.87,-2.86 -5.30,-4.00"/>
+    </edge>
+    <edge id=":sb_start_0" function="internal">
+        <lane id=":sb_start_0_0" index="0" disallow="pedestrian" speed="10.60" length="4.11" width="3.20" shape="-5.30,2604.00 -4.87,2602.86 -4.67,2602.05 -4.60,2601.22 -4.60,2600.00"/>
     </edge>
     <edge id=":tropicana_0" function="internal">
         <lane id=":tropicana_0_0" index="0" disallow="pedestrian" speed="6.51" length="4.87" width="3.20" shape="-11.00,459.90 -11.38,457.67 -12.53,456.07 -13.10,455.79"/>
@@ -913,6 +926,12 @@
         <lane id="tropicana_west_out_1" index="1" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="-17.10,454.80 -250.00,454.80"/>
         <lane id="tropicana_west_out_2" index="2" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="-17.10,451.60 -250.00,451.60"/>
     </edge>
+    <edge id="uturn_north" from="nb_end" to="sb_start" priority="1" type="turnaround" spreadType="center" shape="4.60,2600.00 4.67,2601.32 4.89,2602.62 5.25,2603.88 5.74,2605.11 6.37,2606.27 7.11,2607.35 7.76,2608.30 8.27,2609.32 8.66,2610.40 8.90,2611.52 9.00,2612.66 8.95,2613.81 8.76,2614.94 8.42,2616.03 7.95,2617.08 7.35,2618.06 6.63,2618.95 5.80,2619.74 4.88,2620.42 3.88,2620.98 2.82,2621.41 1.71,2621.70 0.57,2621.84 -0.57,2621.84 -1.71,2621.70 -2.82,2621.41 -3.88,2620.98 -4.88,2620.42 -5.80,2619.74 -6.63,2618.95 -7.35,2618.06 -7.95,2617.08 -8.42,2616.03 -8.76,2614.94 -8.95,2613.81 -9.00,2612.66 -8.90,2611.52 -8.66,2610.40 -8.27,2609.32 -7.76,2608.30 -7.11,2607.35 -6.37,2606.27 -5.74,2605.11 -5.25,2603.88 -4.89,2602.62 -4.67,2601.32 -4.60,2600.00">
+        <lane id="uturn_north_0" index="0" disallow="pedestrian" speed="5.60" length="47.76" width="3.20" shape="5.30,2604.00 5.74,2605.11 6.37,2606.27 7.11,2607.35 7.76,2608.30 8.27,2609.32 8.66,2610.40 8.90,2611.52 9.00,2612.66 8.95,2613.81 8.76,2614.94 8.42,2616.03 7.95,2617.08 7.35,2618.06 6.63,2618.95 5.80,2619.74 4.88,2620.42 3.88,2620.98 2.82,2621.41 1.71,2621.70 0.57,2621.84 -0.57,2621.84 -1.71,2621.70 -2.82,2621.41 -3.88,2620.98 -4.88,2620.42 -5.80,2619.74 -6.63,2618.95 -7.35,2618.06 -7.95,2617.08 -8.42,2616.03 -8.76,2614.94 -8.95,2613.81 -9.00,2612.66 -8.90,2611.52 -8.66,2610.40 -8.27,2609.32 -7.76,2608.30 -7.11,2607.35 -6.37,2606.27 -5.74,2605.11 -5.30,2604.00"/>
+    </edge>
+    <edge id="uturn_south" from="sb_end" to="nb_start" priority="1" type="turnaround" spreadType="center" shape="-4.60,0.00 -4.67,-1.32 -4.89,-2.62 -5.25,-3.88 -5.74,-5.11 -6.37,-6.27 -7.11,-7.35 -7.76,-8.30 -8.27,-9.32 -8.66,-10.40 -8.90,-11.52 -9.00,-12.66 -8.95,-13.81 -8.76,-14.94 -8.42,-16.03 -7.95,-17.08 -7.35,-18.06 -6.63,-18.95 -5.80,-19.74 -4.88,-20.42 -3.88,-20.98 -2.82,-21.41 -1.71,-21.70 -0.57,-21.84 0.57,-21.84 1.71,-21.70 2.82,-21.41 3.88,-20.98 4.88,-20.42 5.80,-19.74 6.63,-18.95 7.35,-18.06 7.95,-17.08 8.42,-16.03 8.76,-14.94 8.95,-13.81 9.00,-12.66 8.90,-11.52 8.66,-10.40 8.27,-9.32 7.76,-8.30 7.11,-7.35 6.37,-6.27 5.74,-5.11 5.25,-3.88 4.89,-2.62 4.67,-1.32 4.60,0.00">
+        <lane id="uturn_south_0" index="0" disallow="pedestrian" speed="5.60" length="47.76" width="3.20" shape="-5.30,-4.00 -5.74,-5.11 -6.37,-6.27 -7.11,-7.35 -7.76,-8.30 -8.27,-9.32 -8.66,-10.40 -8.90,-11.52 -9.00,-12.66 -8.95,-13.81 -8.76,-14.94 -8.42,-16.03 -7.95,-17.08 -7.35,-18.06 -6.63,-18.95 -5.80,-19.74 -4.88,-20.42 -3.88,-20.98 -2.82,-21.41 -1.71,-21.70 -0.57,-21.84 0.57,-21.84 1.71,-21.70 2.82,-21.41 3.88,-20.98 4.88,-20.42 5.80,-19.74 6.63,-18.95 7.35,-18.06 7.95,-17.08 8.42,-16.03 8.76,-14.94 8.95,-13.81 9.00,-12.66 8.90,-11.52 8.66,-10.40 8.27,-9.32 7.76,-8.30 7.11,-7.35 6.37,-6.27 5.74,-5.11 5.30,-4.00"/>
+    </edge>
 
     <tlLogic id="flamingo" type="static" programID="0" offset="74">
         <phase duration="40" state="gGGGgrrrrgGGGgrrrrrrGrrG"/>
@@ -1093,8 +1112,12 @@
         <request index="6" response="00000000" foes="00111000" cont="0"/>
         <request index="7" response="00000000" foes="00000111" cont="0"/>
     </junction>
-    <junction id="nb_end" type="dead_end" x="7.80" y="2600.00" incLanes="nb_north_0 nb_north_1 nb_north_2 nb_north_3" intLanes="" shape="15.60,2600.00 3.00,2600.00"/>
-    <junction id="nb_start" type="dead_end" x="7.80" y="0.00" incLanes="" intLanes="" shape="3.00,0.00 15.60,0.00"/>
+    <junction id="nb_end" type="priority" x="7.80" y="2600.00" incLanes="nb_north_0 nb_north_1 nb_north_2 nb_north_3" intLanes=":nb_end_0_0" shape="3.00,2600.00 15.60,2600.00 7.80,2604.00 3.50,2604.00" customShape="1">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
+    <junction id="nb_start" type="priority" x="7.80" y="0.00" incLanes="uturn_south_0" intLanes=":nb_start_0_0" shape="3.00,0.00 15.60,0.00 7.80,-4.00 3.50,-4.00" customShape="1">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
     <junction id="sands" type="traffic_light" x="0.00" y="2150.00" incLanes="sb_sands_pocket_0 sb_sands_pocket_1 sb_sands_pocket_2 sb_sands_pocket_3 sb_sands_pocket_4 sands_east_in_0 sands_east_in_1 sands_east_in_2 nb_sands_pocket_0 nb_sands_pocket_1 nb_sands_pocket_2 nb_sands_pocket_3 nb_sands_pocket_4 sands_west_in_0 sands_west_in_1 sands_west_in_2 :sands_w4_0 :sands_w1_0 :sands_w2_0 :sands_w5_0 :sands_w3_0 :sands_w0_0" intLanes=":sands_18_0 :sands_1_0 :sands_1_1 :sands_1_2 :sands_19_0 :sands_20_0 :sands_6_0 :sands_6_1 :sands_21_0 :sands_22_0 :sands_10_0 :sands_10_1 :sands_10_2 :sands_23_0 :sands_24_0 :sands_15_0 :sands_15_1 :sands_25_0 :sands_c0_0 :sands_c1_0 :sands_c2_0 :sands_c3_0 :sands_c4_0 :sands_c5_0" shape="-15.60,2159.90 15.60,2159.90 15.77,2159.07 15.97,2158.78 16.27,2158.57 16.64,2158.44 17.10,2158.40 17.10,2141.60 16.27,2141.43 15.97,2141.22 15.77,2140.93 15.64,2140.56 15.60,2140.10 -15.60,2140.10 -15.77,2140.93 -15.97,2141.22 -16.27,2141.43 -16.64,2141.56 -17.10,2141.60 -17.10,2158.40 -16.27,2158.57 -15.97,2158.78 -15.77,2159.07 -15.64,2159.44">
         <request index="0"  response="100001000000000000000000" foes="100001000000000011000000" cont="1"/>
         <request index="1"  response="010001100100000000000000" foes="010001111110000111000000" cont="0"/>
@@ -1135,8 +1158,12 @@
         <request index="3" response="0000" foes="0000" cont="0"/>
     </junction>
     <junction id="sands_west" type="dead_end" x="-250.00" y="2150.00" incLanes="sands_west_out_0 sands_west_out_1 sands_west_out_2" intLanes="" shape="-250.00,2150.00 -250.00,2158.40 -250.00,2150.00"/>
-    <junction id="sb_end" type="dead_end" x="-7.80" y="0.00" incLanes="sb_south_0 sb_south_1 sb_south_2 sb_south_3" intLanes="" shape="-15.60,0.00 -3.00,0.00"/>
-    <junction id="sb_start" type="dead_end" x="-7.80" y="2600.00" incLanes="" intLanes="" shape="-3.00,2600.00 -15.60,2600.00"/>
+    <junction id="sb_end" type="priority" x="-7.80" y="0.00" incLanes="sb_south_0 sb_south_1 sb_south_2 sb_south_3" intLanes=":sb_end_0_0" shape="-3.00,0.00 -15.60,0.00 -7.80,-4.00 -3.50,-4.00" customShape="1">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
+    <junction id="sb_start" type="priority" x="-7.80" y="2600.00" incLanes="uturn_north_0" intLanes=":sb_start_0_0" shape="-3.00,2600.00 -15.60,2600.00 -7.80,2604.00 -3.50,2604.00" customShape="1">
+        <request index="0" response="0" foes="0" cont="0"/>
+    </junction>
     <junction id="tropicana" type="traffic_light" x="0.00" y="450.00" incLanes="sb_tropicana_pocket_0 sb_tropicana_pocket_1 sb_tropicana_pocket_2 sb_tropicana_pocket_3 sb_tropicana_pocket_4 tropicana_east_in_0 tropicana_east_in_1 tropicana_east_in_2 nb_tropicana_pocket_0 nb_tropicana_pocket_1 nb_tropicana_pocket_2 nb_tropicana_pocket_3 nb_tropicana_pocket_4 tropicana_west_in_0 tropicana_west_in_1 tropicana_west_in_2 :tropicana_w4_0 :tropicana_w1_0 :tropicana_w2_0 :tropicana_w5_0 :tropicana_w3_0 :tropicana_w0_0" intLanes=":tropicana_18_0 :tropicana_1_0 :tropicana_1_1 :tropicana_1_2 :tropicana_19_0 :tropicana_20_0 :tropicana_6_0 :tropicana_6_1 :tropicana_21_0 :tropicana_22_0 :tropicana_10_0 :tropicana_10_1 :tropicana_10_2 :tropicana_23_0 :tropicana_24_0 :tropicana_15_0 :tropicana_15_1 :tropicana_25_0 :tropicana_c0_0 :tropicana_c1_0 :tropicana_c2_0 :tropicana_c3_0 :tropicana_c4_0 :tropicana_c5_0" shape="-15.60,459.90 15.60,459.90 15.77,459.07 15.97,458.77 16.27,458.57 16.64,458.44 17.10,458.40 17.10,441.60 16.27,441.43 15.97,441.23 15.77,440.93 15.64,440.56 15.60,440.10 -15.60,440.10 -15.77,440.93 -15.97,441.23 -16.27,441.43 -16.64,441.56 -17.10,441.60 -17.10,458.40 -16.27,458.57 -15.97,458.77 -15.77,459.07 -15.64,459.44">
         <request index="0"  response="100001000000000000000000" foes="100001000000000011000000" cont="1"/>
         <request index="1"  response="010001100100000000000000" foes="010001111110000111000000" cont="0"/>
@@ -1263,6 +1290,7 @@
     <connection from="nb_mid_flamingo" to="nb_flamingo_pocket" fromLane="2" toLane="2" via=":flamingo_nbp_0_1" dir="s" state="M"/>
     <connection from="nb_mid_flamingo" to="nb_flamingo_pocket" fromLane="3" toLane="3" via=":flamingo_nbp_0_2" dir="s" state="M"/>
     <connection from="nb_mid_flamingo" to="nb_flamingo_pocket" fromLane="3" toLane="4" via=":flamingo_nbp_0_3" dir="s" state="M"/>
+    <connection from="nb_north" to="uturn_north" fromLane="3" toLane="0" via=":nb_end_0_0" dir="s" state="M"/>
     <connection from="nb_sands_pocket" to="sands_east_out" fromLane="1" toLane="1" via=":sands_9_0" tl="sands" linkIndex="9" dir="r" state="o"/>
     <connection from="nb_sands_pocket" to="nb_north" fromLane="1" toLane="1" via=":sands_10_0" tl="sands" linkIndex="10" dir="s" state="o"/>
     <connection from="nb_sands_pocket" to="nb_north" fromLane="2" toLane="2" via=":sands_10_1" tl="sands" linkIndex="11" dir="s" state="o"/>
@@ -1330,6 +1358,7 @@
     <connection from="sb_sands_pocket" to="sb_sands_flamingo" fromLane="2" toLane="2" via=":sands_1_1" tl="sands" linkIndex="2" dir="s" state="o"/>
     <connection from="sb_sands_pocket" to="sb_sands_flamingo" fromLane="3" toLane="3" via=":sands_1_2" tl="sands" linkIndex="3" dir="s" state="o"/>
     <connection from="sb_sands_pocket" to="sands_east_out" fromLane="4" toLane="2" via=":sands_4_0" tl="sands" linkIndex="4" dir="l" state="o"/>
+    <connection from="sb_south" to="uturn_south" fromLane="3" toLane="0" via=":sb_end_0_0" dir="s" state="M"/>
     <connection from="sb_tropicana_pocket" to="tropicana_west_out" fromLane="1" toLane="1" via=":tropicana_0_0" tl="tropicana" linkIndex="0" dir="r" state="o"/>
     <connection from="sb_tropicana_pocket" to="sb_south" fromLane="1" toLane="1" via=":tropicana_1_0" tl="tropicana" linkIndex="1" dir="s" state="o"/>
     <connection from="sb_tropicana_pocket" to="sb_south" fromLane="2" toLane="2" via=":tropicana_1_1" tl="tropicana" linkIndex="2" dir="s" state="o"/>
@@ -1343,6 +1372,8 @@
     <connection from="tropicana_west_in" to="tropicana_east_out" fromLane="1" toLane="1" via=":tropicana_15_0" tl="tropicana" linkIndex="15" dir="s" state="o"/>
     <connection from="tropicana_west_in" to="tropicana_east_out" fromLane="2" toLane="2" via=":tropicana_15_1" tl="tropicana" linkIndex="16" dir="s" state="o"/>
     <connection from="tropicana_west_in" to="nb_tropicana_hotelE" fromLane="2" toLane="3" via=":tropicana_17_0" tl="tropicana" linkIndex="17" dir="l" state="o"/>
+    <connection from="uturn_north" to="sb_north" fromLane="0" toLane="3" via=":sb_start_0_0" dir="s" state="M"/>
+    <connection from="uturn_south" to="nb_south" fromLane="0" toLane="3" via=":nb_start_0_0" dir="s" state="M"/>
 
     <connection from=":flamingo_0" to="flamingo_west_out" fromLane="0" toLane="1" via=":flamingo_18_0" dir="r" state="m"/>
     <connection from=":flamingo_18" to="flamingo_west_out" fromLane="0" toLane="1" dir="r" state="m"/>
@@ -1440,6 +1471,8 @@
     <connection from=":midblock_3" to="nb_mid_flamingo" fromLane="0" toLane="1" dir="s" state="M"/>
     <connection from=":midblock_3" to="nb_mid_flamingo" fromLane="1" toLane="2" dir="s" state="M"/>
     <connection from=":midblock_3" to="nb_mid_flamingo" fromLane="2" toLane="3" dir="s" state="M"/>
+    <connection from=":nb_end_0" to="uturn_north" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":nb_start_0" to="nb_south" fromLane="0" toLane="3" dir="s" state="M"/>
     <connection from=":sands_0" to="sands_west_out" fromLane="0" toLane="1" via=":sands_18_0" dir="r" state="m"/>
     <connection from=":sands_18" to="sands_west_out" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":sands_1" to="sb_sands_flamingo" fromLane="0" toLane="1" dir="s" state="M"/>
@@ -1474,6 +1507,8 @@
     <connection from=":sands_sbp_0" to="sb_sands_pocket" fromLane="1" toLane="2" dir="s" state="M"/>
     <connection from=":sands_sbp_0" to="sb_sands_pocket" fromLane="2" toLane="3" dir="s" state="M"/>
     <connection from=":sands_sbp_0" to="sb_sands_pocket" fromLane="3" toLane="4" dir="s" state="M"/>
+    <connection from=":sb_end_0" to="uturn_south" fromLane="0" toLane="0" dir="s" state="M"/>
+    <connection from=":sb_start_0" to="sb_north" fromLane="0" toLane="3" dir="s" state="M"/>
     <connection from=":tropicana_0" to="tropicana_west_out" fromLane="0" toLane="1" via=":tropicana_18_0" dir="r" state="m"/>
     <connection from=":tropicana_18" to="tropicana_west_out" fromLane="0" toLane="1" dir="r" state="m"/>
     <connection from=":tropicana_1" to="sb_south" fromLane="0" toLane="1" dir="s" state="M"/>

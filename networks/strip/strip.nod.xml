@@ -21,10 +21,10 @@
     <node id="sands_sbp" x="-7.80" y="2230.00" type="priority"/>
     <node id="sands_west" x="-250.00" y="2150.00" type="dead_end"/>
     <node id="sands_east" x="250.00" y="2150.00" type="dead_end"/>
-    <node id="nb_start" x="7.80" y="0.00" type="dead_end"/>
-    <node id="nb_end" x="7.80" y="2600.00" type="dead_end"/>
-    <node id="sb_start" x="-7.80" y="2600.00" type="dead_end"/>
-    <node id="sb_end" x="-7.80" y="0.00" type="dead_end"/>
+    <node id="nb_start" x="7.80" y="0.00" type="priority" shape="3.00,0.00 15.60,0.00 7.80,-4.00 3.50,-4.00"/>
+    <node id="nb_end" x="7.80" y="2600.00" type="priority" shape="3.00,2600.00 15.60,2600.00 7.80,2604.00 3.50,2604.00"/>
+    <node id="sb_start" x="-7.80" y="2600.00" type="priority" shape="-3.00,2600.00 -15.60,2600.00 -7.80,2604.00 -3.50,2604.00"/>
+    <node id="sb_end" x="-7.80" y="0.00" type="priority" shape="-3.00,0.00 -15.60,0.00 -7.80,-4.00 -3.50,-4.00"/>
     <node id="hotelE_in" x="7.80" y="620.00" type="priority"/>
     <node id="hotelE_out" x="7.80" y="780.00" type="priority"/>
     <node id="hotelE_a" x="50.00" y="635.00" type="priority"/>

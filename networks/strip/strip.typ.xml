@@ -8,4 +8,6 @@
     <type id="cross" priority="2" numLanes="2" speed="13.9" width="3.2" sidewalkWidth="2.0" disallow="pedestrian" oneway="true"/>
     <!-- hotel driveways: one lane, walking pace of a porte-cochere, no sidewalk -->
     <type id="driveway" priority="1" numLanes="1" speed="5.6" width="3.5" disallow="pedestrian" oneway="true"/>
+    <!-- turnaround bulbs at the corridor ends (lane 3 -> the other carriageway's lane 3): one lane, no sidewalk, 20 km/h -->
+    <type id="turnaround" priority="1" numLanes="1" speed="5.6" width="3.2" disallow="pedestrian" oneway="true"/>
 </types>
