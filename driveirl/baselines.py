@@ -21,7 +21,7 @@ from driveirl.routing import RouteProjector
 class IDMParams:
     """nuPlan's IDM planner defaults (target speed: the route's speed limit unless given)."""
 
-    target_speed_mps: float | None = None  # [m/s] None: the speed limit at the ego
+    target_speed_mps: float | None = None  # [m/s] None: the route's speed limit (see speed_envelope)
     min_gap_m: float = 1.0  # [m] s0
     headway_s: float = 1.5  # [s] T
     accel_mps2: float = 1.0  # [m/s^2] a
@@ -41,6 +41,16 @@ def idm_accel(v, v0, gap, dv, p: IDMParams):
     return p.accel_mps2 * (free - inter)
 
 
+def speed_envelope(s: np.ndarray, limit: np.ndarray, decel: float) -> np.ndarray:
+    """The fastest speed [m/s] at each route sample s (M,) [m] from which braking at ``decel``
+    [m/s^2] reaches every later, lower speed limit in time: env_i = min(limit_i,
+    sqrt(env_{i+1}^2 + 2 decel (s_{i+1} - s_i))), by one backward pass."""
+    env = np.array(limit, float)
+    for i in range(len(env) - 2, -1, -1):
+        env[i] = min(env[i], math.sqrt(env[i + 1] ** 2 + 2.0 * decel * (s[i + 1] - s[i])))
+    return env
+
+
 class _RouteFollower:
     """Shared plumbing: route windows, leader search, trajectories along the centerline."""
 
@@ -49,6 +59,8 @@ class _RouteFollower:
     def reset(self, map: MapContext, route: Route) -> None:
         self.route = route
         self.projector = RouteProjector(route)
+        decel = getattr(getattr(self, "p", None), "decel_mps2", 3.0)
+        self.v_env = speed_envelope(np.asarray(route.s, float), np.asarray(route.speed_limit, float), decel)
 
     def _ego_s(self, inp: PlannerInput) -> float:
         return self.projector.update(np.array([inp.ego.x, inp.ego.y]))[0]
@@ -85,7 +97,10 @@ class _RouteFollower:
 
 
 class IDMPlanner(_RouteFollower):
-    """IDM along the route behind the nearest road user or red stop line (constant-velocity leader)."""
+    """IDM along the route behind the nearest road user or red stop line (constant-velocity
+    leader), at nuPlan's parameters. A preview governor keeps the speed under the route's
+    ``speed_envelope`` (braking at b into a slower stretch ahead, e.g. a turnaround), which IDM's
+    own free-road term, seeing only the limit under the ego, would enter too fast."""
 
     name = "idm"
 
@@ -97,24 +112,27 @@ class IDMPlanner(_RouteFollower):
         p, ego = self.p, inp.ego
         s0 = self._ego_s(inp)
         gap0, v_lead = self._leader(inp, s0, p)
-        v0 = p.target_speed_mps
-        if v0 is None:
-            v0 = float(np.interp(s0, self.route.s, self.route.speed_limit))
         n = int(round(p.horizon_s / p.step_s)) + 1
         s = np.empty(n); v = np.empty(n); a = np.empty(n)
         s[0], v[0] = s0, ego.v
         lead_s = s0 + gap0  # the leader's rear, relative position along the route
         for k in range(n):
+            v0 = p.target_speed_mps if p.target_speed_mps is not None else float(np.interp(s[k], self.route.s, self.route.speed_limit))
             gap = lead_s + v_lead * k * p.step_s - s[k] if math.isfinite(gap0) else math.inf
             acc = float(idm_accel(v[k], v0, gap, v[k] - v_lead, p)) if math.isfinite(gap) else \
                 p.accel_mps2 * (1.0 - (v[k] / max(v0, 0.1)) ** p.delta)
             acc = max(acc, -8.0)
             if v[k] <= 0.0 and acc < 0.0:
                 acc = 0.0
-            a[k] = acc
             if k + 1 < n:
-                v[k + 1] = max(0.0, v[k] + acc * p.step_s)
+                v_next = max(0.0, v[k] + acc * p.step_s)
+                if p.target_speed_mps is None:  # preview governor: brake at b into a slower stretch
+                    s_next = s[k] + 0.5 * (v[k] + v_next) * p.step_s
+                    v_next = min(v_next, max(float(np.interp(s_next, self.route.s, self.v_env)), v[k] - p.decel_mps2 * p.step_s))
+                    acc = (v_next - v[k]) / p.step_s
+                v[k + 1] = v_next
                 s[k + 1] = s[k] + 0.5 * (v[k] + v[k + 1]) * p.step_s
+            a[k] = acc
         traj = self._along(s0, s, v, a, inp.t, p.step_s)
         return PlanResult(trajectory=traj, timing_ms={"total": (time.perf_counter() - t_start) * 1e3},
                           info={"lead_gap_m": gap0, "lead_speed_mps": v_lead})

@@ -69,7 +69,7 @@ def write_demand(sc: Scenario, meta: dict, path: Path, ego_length: float, ego_wi
     """Route file with the vehicle types, background flows and pedestrian flows of ``sc``."""
     from cosim.sumo.mapping import RouteError, route_edges
 
-    end = sc.warmup_s + sc.duration_s + 1.0
+    end = sc.warmup_s + MAX_DURATION_S + 1.0  # not the run's duration: a short run is the start of a long one
     lines = ["<routes>"]
     types = sc.traffic.vehicle_types
     for vt in types:
@@ -134,7 +134,8 @@ def _parked_actors(sc: Scenario, meta: dict) -> list[str]:
     return lines
 
 
-INSERT_ATTEMPTS = 4
+INSERT_ATTEMPTS = 30  # steps the ego's insertion is retried (clearing more road each time)
+MAX_DURATION_S = 3600.0  # [s] the longest scenario (cosim.scenario.Scenario.duration_s)
 
 
 class SimulatorStartError(RuntimeError):
@@ -224,11 +225,20 @@ class SumoSim:
         tc = self.tc
         lane_id = f"{edges[0]}_{lane}"
         tc.route.add("ego_route", edges)
+        start = np.array(tc.simulation.convert2D(edges[0], pos_m, lane))
+        back = start - np.array(tc.simulation.convert2D(edges[0], max(pos_m - 1.0, 0.0), lane))
+        back = back / max(np.hypot(*back), 1e-9)  # unit heading of the lane at the start
         for attempt in range(INSERT_ATTEMPTS):
-            behind = (30.0 + 3.0 * speed_mps) * (attempt + 1)
+            grow = 1.0 + min(attempt, 4)
+            behind = (30.0 + 3.0 * speed_mps) * grow
             for vid in tc.lane.getLastStepVehicleIDs(lane_id):
-                if pos_m - behind < tc.vehicle.getLanePosition(vid) < pos_m + 15.0 * (attempt + 1):
+                if pos_m - behind < tc.vehicle.getLanePosition(vid) < pos_m + 15.0 * grow:
                     tc.vehicle.remove(vid)
+            if attempt >= 2:  # followers on the lanes that lead into it block insertion too
+                for vid in tc.vehicle.getIDList():
+                    rel = np.asarray(tc.vehicle.getPosition(vid)) - start
+                    if vid != EGO_ID and np.hypot(*rel) < behind and rel @ back < 5.0:
+                        tc.vehicle.remove(vid)
             tc.vehicle.add(EGO_ID, "ego_route", typeID="ego_expert", departLane=str(lane),
                            departPos=str(pos_m), departSpeed=str(speed_mps))
             tc.vehicle.setLaneChangeMode(EGO_ID, 0)  # the ego keeps its lane chain
@@ -253,7 +263,18 @@ class SumoSim:
         self.tc.vehicle.setPreviousSpeed(EGO_ID, max(state.v, 0.0), state.a)
 
     def hand_to_expert(self) -> None:
-        """SUMO's expert driver model drives the ego from the next step (takeover recovery)."""
+        """SUMO's expert driver model drives the ego from the next step (takeover recovery).
+
+        moveToXY(keepRoute=3) leaves the ego wherever the planner put it, off its lane's centre;
+        SUMO's drivers (no sublane model) would keep that offset for good, so the expert takes
+        the wheel on the centre of the lane it is on (a sideways snap of the offset, at speed)."""
+        tc = self.tc
+        if abs(tc.vehicle.getLateralLanePosition(EGO_ID)) > 0.01:
+            edge, idx = tc.vehicle.getLaneID(EGO_ID).rsplit("_", 1)
+            x, y = tc.simulation.convert2D(edge, tc.vehicle.getLanePosition(EGO_ID), int(idx))
+            v = tc.vehicle.getSpeed(EGO_ID)
+            tc.vehicle.moveToXY(EGO_ID, edge, int(idx), x, y, self.K.INVALID_DOUBLE_VALUE, 1)
+            tc.vehicle.setPreviousSpeed(EGO_ID, v)
         self.tc.vehicle.setSpeedMode(EGO_ID, 31)
         self.tc.vehicle.setSpeed(EGO_ID, -1)
         self.tc.vehicle.setColor(EGO_ID, (0, 0, 255, 255))

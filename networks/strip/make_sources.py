@@ -98,6 +98,9 @@ def turnaround_shape(end: str, step_deg: float = 7.5) -> list[tuple[float, float
     return [(-u, -v) for u, v in pts]  # rotated by 180 degrees about the south end
 
 
+CORNER_RADIUS_M = 10.0  # [m] kerb radius at the signalized intersections (netconvert's default is 4)
+
+
 def nodes():
     n = []  # (id, x, y, type)
     for name, y in INTERSECTIONS.items():
@@ -207,6 +210,8 @@ def write(out: Path = HERE):
     ends = {n for _, a, b, _, _ in TURNAROUNDS.values() for n in (a, b)}
     for nid, x, y, t in nodes():
         extra = {"shape": end_junction_shape(nid)} if nid in ends else {}
+        if t == "traffic_light":  # round the kerbs: a turning car's swept path clears the corner walking areas
+            extra["radius"] = f"{CORNER_RADIUS_M:.1f}"
         lines.append(f'    <node {_attrs({"id": nid, "x": f"{x:.2f}", "y": f"{y:.2f}", "type": t, **extra})}/>')
     lines.append("</nodes>\n")
     (out / "strip.nod.xml").write_text("\n".join(lines))

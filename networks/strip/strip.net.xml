@@ -1,6 +1,6 @@
 <?xml version="1.0" encoding="UTF-8"?>
 
-<!-- generated on 2026-12-13T14:33:26.395701+00:00 by Eclipse SUMO netconvert 1.28.0
+<!-- generated on 2026-12-13T14:38:27.563807+00:00 by Eclipse SUMO netconvert 1.28.0
 <netconvertConfiguration xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance" xsi:noNamespaceSchemaLocation="http://sumo.dlr.de/xsd/netconvertConfiguration.xsd">
 
     <input>
@@ -49,106 +49,106 @@
     <type id="turnaround" priority="1" numLanes="1" speed="5.60" disallow="pedestrian" oneway="1" width="3.20"/>
 
     <edge id=":flamingo_0" function="internal">
-        <lane id=":flamingo_0_0" index="0" disallow="pedestrian" speed="6.51" length="4.87" width="3.20" shape="-11.00,1609.90 -11.38,1607.67 -12.53,1606.08 -13.10,1605.79"/>
+        <lane id=":flamingo_0_0" index="0" disallow="pedestrian" speed="10.00" length="18.71" width="3.20" shape="-11.00,1618.40 -11.91,1612.45 -14.65,1608.20 -19.21,1605.65 -21.60,1605.33"/>
     </edge>
     <edge id=":flamingo_1" function="internal">
-        <lane id=":flamingo_1_0" index="0" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="-11.00,1609.90 -11.00,1590.10"/>
-        <lane id=":flamingo_1_1" index="1" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="-7.80,1609.90 -7.80,1590.10"/>
-        <lane id=":flamingo_1_2" index="2" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="-4.60,1609.90 -4.60,1590.10"/>
+        <lane id=":flamingo_1_0" index="0" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="-11.00,1618.40 -11.00,1581.60"/>
+        <lane id=":flamingo_1_1" index="1" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="-7.80,1618.40 -7.80,1581.60"/>
+        <lane id=":flamingo_1_2" index="2" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="-4.60,1618.40 -4.60,1581.60"/>
     </edge>
     <edge id=":flamingo_4" function="internal">
-        <lane id=":flamingo_4_0" index="0" disallow="pedestrian" speed="10.35" length="8.40" width="3.20" shape="-1.40,1609.90 -0.24,1604.87 2.01,1602.54"/>
+        <lane id=":flamingo_4_0" index="0" disallow="pedestrian" speed="12.82" length="11.66" width="3.20" shape="-1.40,1618.40 0.29,1609.65 2.02,1607.51"/>
     </edge>
     <edge id=":flamingo_18" function="internal">
-        <lane id=":flamingo_18_0" index="0" disallow="pedestrian" speed="6.51" length="4.18" width="3.20" shape="-13.10,1605.79 -14.43,1605.12 -17.10,1604.80"/>
+        <lane id=":flamingo_18_0" index="0" disallow="pedestrian" speed="10.00" length="4.04" width="3.20" shape="-21.60,1605.33 -25.60,1604.80"/>
     </edge>
     <edge id=":flamingo_19" function="internal">
-        <lane id=":flamingo_19_0" index="0" disallow="pedestrian" speed="10.35" length="16.05" width="3.20" shape="2.01,1602.54 3.22,1601.28 9.01,1599.12 17.10,1598.40"/>
+        <lane id=":flamingo_19_0" index="0" disallow="pedestrian" speed="12.82" length="26.41" width="3.20" shape="2.02,1607.51 5.35,1603.40 13.79,1599.65 25.60,1598.40"/>
     </edge>
     <edge id=":flamingo_5" function="internal">
-        <lane id=":flamingo_5_0" index="0" disallow="pedestrian" speed="6.51" length="4.43" width="3.20" shape="17.10,1604.80 14.43,1605.12 12.87,1605.90"/>
+        <lane id=":flamingo_5_0" index="0" disallow="pedestrian" speed="10.00" length="18.70" width="3.20" shape="25.60,1604.80 19.21,1605.65 14.65,1608.20 11.91,1612.45 11.61,1614.40"/>
     </edge>
     <edge id=":flamingo_6" function="internal">
-        <lane id=":flamingo_6_0" index="0" disallow="pedestrian" speed="13.90" length="34.20" width="3.20" shape="17.10,1604.80 -17.10,1604.80"/>
-        <lane id=":flamingo_6_1" index="1" disallow="pedestrian" speed="13.90" length="34.20" width="3.20" shape="17.10,1601.60 -17.10,1601.60"/>
+        <lane id=":flamingo_6_0" index="0" disallow="pedestrian" speed="13.90" length="51.20" width="3.20" shape="25.60,1604.80 -25.60,1604.80"/>
+        <lane id=":flamingo_6_1" index="1" disallow="pedestrian" speed="13.90" length="51.20" width="3.20" shape="25.60,1601.60 -25.60,1601.60"/>
     </edge>
     <edge id=":flamingo_8" function="internal">
-        <lane id=":flamingo_8_0" index="0" disallow="pedestrian" speed="10.91" length="9.31" width="3.20" shape="17.10,1601.60 7.82,1600.90"/>
+        <lane id=":flamingo_8_0" index="0" disallow="pedestrian" speed="13.26" length="7.47" width="3.20" shape="25.60,1601.60 18.16,1600.90"/>
     </edge>
     <edge id=":flamingo_20" function="internal">
-        <lane id=":flamingo_20_0" index="0" disallow="pedestrian" speed="6.51" length="4.62" width="3.20" shape="12.87,1605.90 12.53,1606.07 11.38,1607.67 11.00,1609.90"/>
+        <lane id=":flamingo_20_0" index="0" disallow="pedestrian" speed="10.00" length="4.05" width="3.20" shape="11.61,1614.40 11.00,1618.40"/>
     </edge>
     <edge id=":flamingo_21" function="internal">
-        <lane id=":flamingo_21_0" index="0" disallow="pedestrian" speed="10.91" length="17.97" width="3.20" shape="7.82,1600.90 7.61,1600.88 0.83,1598.72 -3.24,1595.13 -4.60,1590.10"/>
+        <lane id=":flamingo_21_0" index="0" disallow="pedestrian" speed="13.26" length="33.34" width="3.20" shape="18.16,1600.90 12.39,1600.35 2.95,1596.60 -2.71,1590.35 -4.60,1581.60"/>
     </edge>
     <edge id=":flamingo_9" function="internal">
-        <lane id=":flamingo_9_0" index="0" disallow="pedestrian" speed="6.51" length="4.87" width="3.20" shape="11.00,1590.10 11.38,1592.33 12.53,1593.92 13.10,1594.21"/>
+        <lane id=":flamingo_9_0" index="0" disallow="pedestrian" speed="10.00" length="18.71" width="3.20" shape="11.00,1581.60 11.91,1587.55 14.65,1591.80 19.21,1594.35 21.60,1594.67"/>
     </edge>
     <edge id=":flamingo_10" function="internal">
-        <lane id=":flamingo_10_0" index="0" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="11.00,1590.10 11.00,1609.90"/>
-        <lane id=":flamingo_10_1" index="1" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="7.80,1590.10 7.80,1609.90"/>
-        <lane id=":flamingo_10_2" index="2" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="4.60,1590.10 4.60,1609.90"/>
+        <lane id=":flamingo_10_0" index="0" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="11.00,1581.60 11.00,1618.40"/>
+        <lane id=":flamingo_10_1" index="1" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="7.80,1581.60 7.80,1618.40"/>
+        <lane id=":flamingo_10_2" index="2" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="4.60,1581.60 4.60,1618.40"/>
     </edge>
     <edge id=":flamingo_13" function="internal">
-        <lane id=":flamingo_13_0" index="0" disallow="pedestrian" speed="10.35" length="8.40" width="3.20" shape="1.40,1590.10 0.24,1595.13 -2.01,1597.46"/>
+        <lane id=":flamingo_13_0" index="0" disallow="pedestrian" speed="12.82" length="11.66" width="3.20" shape="1.40,1581.60 -0.29,1590.35 -2.02,1592.49"/>
     </edge>
     <edge id=":flamingo_22" function="internal">
-        <lane id=":flamingo_22_0" index="0" disallow="pedestrian" speed="6.51" length="4.18" width="3.20" shape="13.10,1594.21 14.43,1594.88 17.10,1595.20"/>
+        <lane id=":flamingo_22_0" index="0" disallow="pedestrian" speed="10.00" length="4.04" width="3.20" shape="21.60,1594.67 25.60,1595.20"/>
     </edge>
     <edge id=":flamingo_23" function="internal">
-        <lane id=":flamingo_23_0" index="0" disallow="pedestrian" speed="10.35" length="16.05" width="3.20" shape="-2.01,1597.46 -3.22,1598.72 -9.01,1600.88 -17.10,1601.60"/>
+        <lane id=":flamingo_23_0" index="0" disallow="pedestrian" speed="12.82" length="26.41" width="3.20" shape="-2.02,1592.49 -5.35,1596.60 -13.79,1600.35 -25.60,1601.60"/>
     </edge>
     <edge id=":flamingo_14" function="internal">
-        <lane id=":flamingo_14_0" index="0" disallow="pedestrian" speed="6.51" length="4.43" width="3.20" shape="-17.10,1595.20 -14.43,1594.88 -12.87,1594.10"/>
+        <lane id=":flamingo_14_0" index="0" disallow="pedestrian" speed="10.00" length="18.70" width="3.20" shape="-25.60,1595.20 -19.21,1594.35 -14.65,1591.80 -11.91,1587.55 -11.61,1585.60"/>
     </edge>
     <edge id=":flamingo_15" function="internal">
-        <lane id=":flamingo_15_0" index="0" disallow="pedestrian" speed="13.90" length="34.20" width="3.20" shape="-17.10,1595.20 17.10,1595.20"/>
-        <lane id=":flamingo_15_1" index="1" disallow="pedestrian" speed="13.90" length="34.20" width="3.20" shape="-17.10,1598.40 17.10,1598.40"/>
+        <lane id=":flamingo_15_0" index="0" disallow="pedestrian" speed="13.90" length="51.20" width="3.20" shape="-25.60,1595.20 25.60,1595.20"/>
+        <lane id=":flamingo_15_1" index="1" disallow="pedestrian" speed="13.90" length="51.20" width="3.20" shape="-25.60,1598.40 25.60,1598.40"/>
     </edge>
     <edge id=":flamingo_17" function="internal">
-        <lane id=":flamingo_17_0" index="0" disallow="pedestrian" speed="10.91" length="9.31" width="3.20" shape="-17.10,1598.40 -7.82,1599.10"/>
+        <lane id=":flamingo_17_0" index="0" disallow="pedestrian" speed="13.26" length="7.47" width="3.20" shape="-25.60,1598.40 -18.16,1599.10"/>
     </edge>
     <edge id=":flamingo_24" function="internal">
-        <lane id=":flamingo_24_0" index="0" disallow="pedestrian" speed="6.51" length="4.62" width="3.20" shape="-12.87,1594.10 -12.52,1593.93 -11.38,1592.33 -11.00,1590.10"/>
+        <lane id=":flamingo_24_0" index="0" disallow="pedestrian" speed="10.00" length="4.05" width="3.20" shape="-11.61,1585.60 -11.00,1581.60"/>
     </edge>
     <edge id=":flamingo_25" function="internal">
-        <lane id=":flamingo_25_0" index="0" disallow="pedestrian" speed="10.91" length="17.97" width="3.20" shape="-7.82,1599.10 -7.61,1599.12 -0.83,1601.28 3.24,1604.87 4.60,1609.90"/>
+        <lane id=":flamingo_25_0" index="0" disallow="pedestrian" speed="13.26" length="33.34" width="3.20" shape="-18.16,1599.10 -12.39,1599.65 -2.95,1603.40 2.71,1609.65 4.60,1618.40"/>
     </edge>
     <edge id=":flamingo_c0" function="crossing" crossingEdges="sb_flamingo_pocket">
-        <lane id=":flamingo_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="0.20,1607.90 -12.60,1607.90" outlineShape="0.30,1609.90 -12.70,1609.90 -12.73,1608.83 -13.10,1607.96 -13.73,1607.27 -14.60,1606.79 -14.82,1606.73 -12.60,1605.90 0.20,1605.90 0.20,1609.90 0.20,1605.90"/>
+        <lane id=":flamingo_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="0.20,1616.40 -12.60,1616.40" outlineShape="0.30,1618.40 -12.60,1618.40 -12.96,1614.73 -13.08,1614.40 0.20,1614.40 0.20,1618.40 0.20,1614.40"/>
     </edge>
     <edge id=":flamingo_c1" function="crossing" crossingEdges="nb_flamingo_sands">
-        <lane id=":flamingo_c1_0" index="0" allow="pedestrian" speed="2.78" length="9.60" width="4.00" shape="12.60,1607.90 3.00,1607.90" outlineShape="12.70,1609.90 3.00,1609.90 3.00,1605.90 3.00,1609.90 3.00,1605.90 12.60,1605.90 14.82,1606.73 14.60,1606.79 13.73,1607.28 13.10,1607.96 12.73,1608.83"/>
+        <lane id=":flamingo_c1_0" index="0" allow="pedestrian" speed="2.78" length="9.60" width="4.00" shape="12.60,1616.40 3.00,1616.40" outlineShape="12.70,1618.40 3.00,1618.40 3.00,1614.40 3.00,1618.40 3.00,1614.40 13.08,1614.40 12.96,1614.73"/>
     </edge>
     <edge id=":flamingo_c2" function="crossing" crossingEdges="flamingo_east_out flamingo_east_in">
-        <lane id=":flamingo_c2_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="15.10,1593.60 15.10,1606.40" outlineShape="17.10,1593.50 17.10,1606.50 15.73,1606.50 14.60,1606.79 13.73,1607.28 13.10,1607.96 13.10,1592.04 13.73,1592.73 14.60,1593.21 15.72,1593.50"/>
+        <lane id=":flamingo_c2_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="23.60,1593.60 23.60,1606.40" outlineShape="25.60,1593.50 25.60,1606.50 21.63,1606.73 21.60,1593.26"/>
     </edge>
     <edge id=":flamingo_c3" function="crossing" crossingEdges="nb_flamingo_pocket">
-        <lane id=":flamingo_c3_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="-0.20,1592.10 12.60,1592.10" outlineShape="-0.30,1590.10 12.70,1590.10 12.73,1591.17 13.10,1592.04 13.73,1592.73 14.60,1593.21 14.82,1593.27 12.60,1594.10 -0.20,1594.10 -0.20,1590.10 -0.20,1594.10"/>
+        <lane id=":flamingo_c3_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="-0.20,1583.60 12.60,1583.60" outlineShape="-0.30,1581.60 12.70,1581.60 12.96,1585.27 13.08,1585.60 -0.20,1585.60 -0.20,1581.60 -0.20,1585.60"/>
     </edge>
     <edge id=":flamingo_c4" function="crossing" crossingEdges="sb_flamingo_hotelW">
-        <lane id=":flamingo_c4_0" index="0" allow="pedestrian" speed="2.78" length="9.60" width="4.00" shape="-12.60,1592.10 -3.00,1592.10" outlineShape="-12.70,1590.10 -2.90,1590.10 -3.00,1594.10 -3.00,1590.10 -3.00,1594.10 -12.60,1594.10 -14.82,1593.27 -14.60,1593.21 -13.72,1592.72 -13.10,1592.04 -12.72,1591.17"/>
+        <lane id=":flamingo_c4_0" index="0" allow="pedestrian" speed="2.78" length="9.60" width="4.00" shape="-12.60,1583.60 -3.00,1583.60" outlineShape="-12.70,1581.60 -3.00,1581.60 -3.00,1585.60 -3.00,1581.60 -3.00,1585.60 -13.08,1585.60 -12.96,1585.27"/>
     </edge>
     <edge id=":flamingo_c5" function="crossing" crossingEdges="flamingo_west_out flamingo_west_in">
-        <lane id=":flamingo_c5_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="-15.10,1606.40 -15.10,1593.60" outlineShape="-17.10,1606.50 -17.10,1593.50 -15.72,1593.50 -14.60,1593.21 -13.72,1592.72 -13.10,1592.04 -13.10,1607.96 -13.73,1607.27 -14.60,1606.79 -15.72,1606.50"/>
+        <lane id=":flamingo_c5_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="-23.60,1606.40 -23.60,1593.60" outlineShape="-25.60,1606.50 -25.60,1593.50 -21.63,1593.27 -21.60,1606.74"/>
     </edge>
     <edge id=":flamingo_w0" function="walkingarea">
-        <lane id=":flamingo_w0_0" index="0" allow="pedestrian" speed="2.78" length="3.29" width="4.00" shape="-17.10,1606.40 -17.10,1608.40 -15.60,1609.90 -12.60,1609.90 -12.73,1608.83 -13.10,1607.96 -13.73,1607.27 -14.60,1606.79 -15.72,1606.50"/>
+        <lane id=":flamingo_w0_0" index="0" allow="pedestrian" speed="2.78" length="11.11" width="4.00" shape="-25.60,1606.40 -25.60,1608.40 -15.60,1618.40 -12.60,1618.40 -12.96,1614.73 -14.04,1611.73 -15.85,1609.40 -18.38,1607.73 -21.63,1606.73"/>
     </edge>
     <edge id=":flamingo_w1" function="walkingarea">
-        <lane id=":flamingo_w1_0" index="0" allow="pedestrian" speed="2.78" length="3.29" width="4.00" shape="12.60,1609.90 15.60,1609.90 17.10,1608.40 17.10,1606.40 15.73,1606.50 14.60,1606.79 13.73,1607.28 13.10,1607.96 12.73,1608.83"/>
+        <lane id=":flamingo_w1_0" index="0" allow="pedestrian" speed="2.78" length="11.11" width="4.00" shape="12.60,1618.40 15.60,1618.40 25.60,1608.40 25.60,1606.40 21.63,1606.73 18.38,1607.73 15.85,1609.40 14.04,1611.73 12.96,1614.73"/>
     </edge>
     <edge id=":flamingo_w2" function="walkingarea">
-        <lane id=":flamingo_w2_0" index="0" allow="pedestrian" speed="2.78" length="3.29" width="4.00" shape="17.10,1593.60 17.10,1591.60 15.60,1590.10 12.60,1590.10 12.73,1591.17 13.10,1592.04 13.73,1592.73 14.60,1593.21 15.72,1593.50"/>
+        <lane id=":flamingo_w2_0" index="0" allow="pedestrian" speed="2.78" length="11.11" width="4.00" shape="25.60,1593.60 25.60,1591.60 15.60,1581.60 12.60,1581.60 12.96,1585.27 14.04,1588.27 15.85,1590.60 18.38,1592.27 21.63,1593.27"/>
     </edge>
     <edge id=":flamingo_w3" function="walkingarea">
-        <lane id=":flamingo_w3_0" index="0" allow="pedestrian" speed="2.78" length="3.29" width="4.00" shape="-12.60,1590.10 -15.60,1590.10 -17.10,1591.60 -17.10,1593.60 -15.72,1593.50 -14.60,1593.21 -13.72,1592.72 -13.10,1592.04 -12.72,1591.17"/>
+        <lane id=":flamingo_w3_0" index="0" allow="pedestrian" speed="2.78" length="11.11" width="4.00" shape="-12.60,1581.60 -15.60,1581.60 -25.60,1591.60 -25.60,1593.60 -21.63,1593.27 -18.38,1592.27 -15.85,1590.60 -14.04,1588.27 -12.96,1585.27"/>
     </edge>
     <edge id=":flamingo_w4" function="walkingarea">
-        <lane id=":flamingo_w4_0" index="0" allow="pedestrian" speed="2.78" length="2.80" width="4.00" shape="3.00,1605.90 3.00,1609.90 0.20,1609.90 0.20,1605.90"/>
+        <lane id=":flamingo_w4_0" index="0" allow="pedestrian" speed="2.78" length="2.80" width="4.00" shape="3.00,1614.40 3.00,1618.40 0.20,1618.40 0.20,1614.40"/>
     </edge>
     <edge id=":flamingo_w5" function="walkingarea">
-        <lane id=":flamingo_w5_0" index="0" allow="pedestrian" speed="2.78" length="2.80" width="4.00" shape="-3.00,1594.10 -3.00,1590.10 -0.20,1590.10 -0.20,1594.10"/>
+        <lane id=":flamingo_w5_0" index="0" allow="pedestrian" speed="2.78" length="2.80" width="4.00" shape="-3.00,1585.60 -3.00,1581.60 -0.20,1581.60 -0.20,1585.60"/>
     </edge>
     <edge id=":flamingo_east_w0" function="walkingarea">
         <lane id=":flamingo_east_w0_0" index="0" allow="pedestrian" speed="2.78" length="14.80" width="2.00" shape="250.00,1606.40 250.00,1608.40 250.00,1591.60 250.00,1593.60"/>
@@ -175,106 +175,106 @@
         <lane id=":flamingo_west_w0_0" index="0" allow="pedestrian" speed="2.78" length="14.80" width="2.00" shape="-250.00,1593.60 -250.00,1591.60 -250.00,1608.40 -250.00,1606.40"/>
     </edge>
     <edge id=":harmon_0" function="internal">
-        <lane id=":harmon_0_0" index="0" disallow="pedestrian" speed="6.51" length="4.87" width="3.20" shape="-11.00,1009.90 -11.38,1007.67 -12.53,1006.08 -13.10,1005.79"/>
+        <lane id=":harmon_0_0" index="0" disallow="pedestrian" speed="10.00" length="18.71" width="3.20" shape="-11.00,1018.40 -11.91,1012.45 -14.65,1008.20 -19.21,1005.65 -21.60,1005.33"/>
     </edge>
     <edge id=":harmon_1" function="internal">
-        <lane id=":harmon_1_0" index="0" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="-11.00,1009.90 -11.00,990.10"/>
-        <lane id=":harmon_1_1" index="1" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="-7.80,1009.90 -7.80,990.10"/>
-        <lane id=":harmon_1_2" index="2" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="-4.60,1009.90 -4.60,990.10"/>
+        <lane id=":harmon_1_0" index="0" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="-11.00,1018.40 -11.00,981.60"/>
+        <lane id=":harmon_1_1" index="1" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="-7.80,1018.40 -7.80,981.60"/>
+        <lane id=":harmon_1_2" index="2" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="-4.60,1018.40 -4.60,981.60"/>
     </edge>
     <edge id=":harmon_4" function="internal">
-        <lane id=":harmon_4_0" index="0" disallow="pedestrian" speed="10.35" length="8.40" width="3.20" shape="-1.40,1009.90 -0.24,1004.87 2.01,1002.54"/>
+        <lane id=":harmon_4_0" index="0" disallow="pedestrian" speed="12.82" length="11.66" width="3.20" shape="-1.40,1018.40 0.29,1009.65 2.02,1007.51"/>
     </edge>
     <edge id=":harmon_18" function="internal">
-        <lane id=":harmon_18_0" index="0" disallow="pedestrian" speed="6.51" length="4.18" width="3.20" shape="-13.10,1005.79 -14.43,1005.12 -17.10,1004.80"/>
+        <lane id=":harmon_18_0" index="0" disallow="pedestrian" speed="10.00" length="4.04" width="3.20" shape="-21.60,1005.33 -25.60,1004.80"/>
     </edge>
     <edge id=":harmon_19" function="internal">
-        <lane id=":harmon_19_0" index="0" disallow="pedestrian" speed="10.35" length="16.05" width="3.20" shape="2.01,1002.54 3.22,1001.27 9.01,999.12 17.10,998.40"/>
+        <lane id=":harmon_19_0" index="0" disallow="pedestrian" speed="12.82" length="26.41" width="3.20" shape="2.02,1007.51 5.35,1003.40 13.79,999.65 25.60,998.40"/>
     </edge>
     <edge id=":harmon_5" function="internal">
-        <lane id=":harmon_5_0" index="0" disallow="pedestrian" speed="6.51" length="4.43" width="3.20" shape="17.10,1004.80 14.43,1005.12 12.87,1005.90"/>
+        <lane id=":harmon_5_0" index="0" disallow="pedestrian" speed="10.00" length="18.70" width="3.20" shape="25.60,1004.80 19.21,1005.65 14.65,1008.20 11.91,1012.45 11.61,1014.40"/>
     </edge>
     <edge id=":harmon_6" function="internal">
-        <lane id=":harmon_6_0" index="0" disallow="pedestrian" speed="13.90" length="34.20" width="3.20" shape="17.10,1004.80 -17.10,1004.80"/>
-        <lane id=":harmon_6_1" index="1" disallow="pedestrian" speed="13.90" length="34.20" width="3.20" shape="17.10,1001.60 -17.10,1001.60"/>
+        <lane id=":harmon_6_0" index="0" disallow="pedestrian" speed="13.90" length="51.20" width="3.20" shape="25.60,1004.80 -25.60,1004.80"/>
+        <lane id=":harmon_6_1" index="1" disallow="pedestrian" speed="13.90" length="51.20" width="3.20" shape="25.60,1001.60 -25.60,1001.60"/>
     </edge>
     <edge id=":harmon_8" function="internal">
-        <lane id=":harmon_8_0" index="0" disallow="pedestrian" speed="10.91" length="9.31" width="3.20" shape="17.10,1001.60 7.82,1000.90"/>
+        <lane id=":harmon_8_0" index="0" disallow="pedestrian" speed="13.26" length="7.47" width="3.20" shape="25.60,1001.60 18.16,1000.90"/>
     </edge>
     <edge id=":harmon_20" function="internal">
-        <lane id=":harmon_20_0" index="0" disallow="pedestrian" speed="6.51" length="4.62" width="3.20" shape="12.87,1005.90 12.52,1006.07 11.38,1007.67 11.00,1009.90"/>
+        <lane id=":harmon_20_0" index="0" disallow="pedestrian" speed="10.00" length="4.05" width="3.20" shape="11.61,1014.40 11.00,1018.40"/>
     </edge>
     <edge id=":harmon_21" function="internal">
-        <lane id=":harmon_21_0" index="0" disallow="pedestrian" speed="10.91" length="17.97" width="3.20" shape="7.82,1000.90 7.61,1000.88 0.83,998.73 -3.24,995.13 -4.60,990.10"/>
+        <lane id=":harmon_21_0" index="0" disallow="pedestrian" speed="13.26" length="33.34" width="3.20" shape="18.16,1000.90 12.39,1000.35 2.95,996.60 -2.71,990.35 -4.60,981.60"/>
     </edge>
     <edge id=":harmon_9" function="internal">
-        <lane id=":harmon_9_0" index="0" disallow="pedestrian" speed="6.51" length="4.87" width="3.20" shape="11.00,990.10 11.38,992.33 12.53,993.92 13.10,994.21"/>
+        <lane id=":harmon_9_0" index="0" disallow="pedestrian" speed="10.00" length="18.71" width="3.20" shape="11.00,981.60 11.91,987.55 14.65,991.80 19.21,994.35 21.60,994.67"/>
     </edge>
     <edge id=":harmon_10" function="internal">
-        <lane id=":harmon_10_0" index="0" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="11.00,990.10 11.00,1009.90"/>
-        <lane id=":harmon_10_1" index="1" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="7.80,990.10 7.80,1009.90"/>
-        <lane id=":harmon_10_2" index="2" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="4.60,990.10 4.60,1009.90"/>
+        <lane id=":harmon_10_0" index="0" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="11.00,981.60 11.00,1018.40"/>
+        <lane id=":harmon_10_1" index="1" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="7.80,981.60 7.80,1018.40"/>
+        <lane id=":harmon_10_2" index="2" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="4.60,981.60 4.60,1018.40"/>
     </edge>
     <edge id=":harmon_13" function="internal">
-        <lane id=":harmon_13_0" index="0" disallow="pedestrian" speed="10.35" length="8.40" width="3.20" shape="1.40,990.10 0.24,995.13 -2.01,997.46"/>
+        <lane id=":harmon_13_0" index="0" disallow="pedestrian" speed="12.82" length="11.66" width="3.20" shape="1.40,981.60 -0.29,990.35 -2.02,992.49"/>
     </edge>
     <edge id=":harmon_22" function="internal">
-        <lane id=":harmon_22_0" index="0" disallow="pedestrian" speed="6.51" length="4.18" width="3.20" shape="13.10,994.21 14.43,994.88 17.10,995.20"/>
+        <lane id=":harmon_22_0" index="0" disallow="pedestrian" speed="10.00" length="4.04" width="3.20" shape="21.60,994.67 25.60,995.20"/>
     </edge>
     <edge id=":harmon_23" function="internal">
-        <lane id=":harmon_23_0" index="0" disallow="pedestrian" speed="10.35" length="16.05" width="3.20" shape="-2.01,997.46 -3.22,998.73 -9.01,1000.88 -17.10,1001.60"/>
+        <lane id=":harmon_23_0" index="0" disallow="pedestrian" speed="12.82" length="26.41" width="3.20" shape="-2.02,992.49 -5.35,996.60 -13.79,1000.35 -25.60,1001.60"/>
     </edge>
     <edge id=":harmon_14" function="internal">
-        <lane id=":harmon_14_0" index="0" disallow="pedestrian" speed="6.51" length="4.43" width="3.20" shape="-17.10,995.20 -14.43,994.88 -12.87,994.10"/>
+        <lane id=":harmon_14_0" index="0" disallow="pedestrian" speed="10.00" length="18.70" width="3.20" shape="-25.60,995.20 -19.21,994.35 -14.65,991.80 -11.91,987.55 -11.61,985.60"/>
     </edge>
     <edge id=":harmon_15" function="internal">
-        <lane id=":harmon_15_0" index="0" disallow="pedestrian" speed="13.90" length="34.20" width="3.20" shape="-17.10,995.20 17.10,995.20"/>
-        <lane id=":harmon_15_1" index="1" disallow="pedestrian" speed="13.90" length="34.20" width="3.20" shape="-17.10,998.40 17.10,998.40"/>
+        <lane id=":harmon_15_0" index="0" disallow="pedestrian" speed="13.90" length="51.20" width="3.20" shape="-25.60,995.20 25.60,995.20"/>
+        <lane id=":harmon_15_1" index="1" disallow="pedestrian" speed="13.90" length="51.20" width="3.20" shape="-25.60,998.40 25.60,998.40"/>
     </edge>
     <edge id=":harmon_17" function="internal">
-        <lane id=":harmon_17_0" index="0" disallow="pedestrian" speed="10.91" length="9.31" width="3.20" shape="-17.10,998.40 -7.82,999.10"/>
+        <lane id=":harmon_17_0" index="0" disallow="pedestrian" speed="13.26" length="7.47" width="3.20" shape="-25.60,998.40 -18.16,999.10"/>
     </edge>
     <edge id=":harmon_24" function="internal">
-        <lane id=":harmon_24_0" index="0" disallow="pedestrian" speed="6.51" length="4.62" width="3.20" shape="-12.87,994.10 -12.53,993.93 -11.38,992.33 -11.00,990.10"/>
+        <lane id=":harmon_24_0" index="0" disallow="pedestrian" speed="10.00" length="4.05" width="3.20" shape="-11.61,985.60 -11.00,981.60"/>
     </edge>
     <edge id=":harmon_25" function="internal">
-        <lane id=":harmon_25_0" index="0" disallow="pedestrian" speed="10.91" length="17.97" width="3.20" shape="-7.82,999.10 -7.61,999.12 -0.83,1001.27 3.24,1004.87 4.60,1009.90"/>
+        <lane id=":harmon_25_0" index="0" disallow="pedestrian" speed="13.26" length="33.34" width="3.20" shape="-18.16,999.10 -12.39,999.65 -2.95,1003.40 2.71,1009.65 4.60,1018.40"/>
     </edge>
     <edge id=":harmon_c0" function="crossing" crossingEdges="sb_harmon_pocket">
-        <lane id=":harmon_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="0.20,1007.90 -12.60,1007.90" outlineShape="0.30,1009.90 -12.70,1009.90 -12.73,1008.83 -13.10,1007.96 -13.72,1007.27 -14.60,1006.79 -14.82,1006.73 -12.60,1005.90 0.20,1005.90 0.20,1009.90 0.20,1005.90"/>
+        <lane id=":harmon_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="0.20,1016.40 -12.60,1016.40" outlineShape="0.30,1018.40 -12.70,1018.40 -12.96,1014.73 -13.08,1014.40 0.20,1014.40 0.20,1018.40 0.20,1014.40"/>
     </edge>
     <edge id=":harmon_c1" function="crossing" crossingEdges="nb_harmon_mid">
-        <lane id=":harmon_c1_0" index="0" allow="pedestrian" speed="2.78" length="9.60" width="4.00" shape="12.60,1007.90 3.00,1007.90" outlineShape="12.70,1009.90 3.00,1009.90 3.00,1005.90 3.00,1009.90 3.00,1005.90 12.60,1005.90 14.82,1006.73 14.60,1006.79 13.72,1007.27 13.10,1007.96 12.72,1008.83"/>
+        <lane id=":harmon_c1_0" index="0" allow="pedestrian" speed="2.78" length="9.60" width="4.00" shape="12.60,1016.40 3.00,1016.40" outlineShape="12.70,1018.40 3.00,1018.40 3.00,1014.40 3.00,1018.40 3.00,1014.40 13.08,1014.40 12.96,1014.73"/>
     </edge>
     <edge id=":harmon_c2" function="crossing" crossingEdges="harmon_east_out harmon_east_in">
-        <lane id=":harmon_c2_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="15.10,993.60 15.10,1006.40" outlineShape="17.10,993.60 17.10,1006.40 15.72,1006.50 14.60,1006.79 13.72,1007.27 13.10,1007.96 13.10,992.04 13.72,992.73 14.60,993.21 15.72,993.50"/>
+        <lane id=":harmon_c2_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="23.60,993.60 23.60,1006.40" outlineShape="25.60,993.60 25.60,1006.40 21.63,1006.73 21.60,993.26"/>
     </edge>
     <edge id=":harmon_c3" function="crossing" crossingEdges="nb_harmon_pocket">
-        <lane id=":harmon_c3_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="-0.20,992.10 12.60,992.10" outlineShape="-0.30,990.10 12.70,990.10 12.73,991.17 13.10,992.04 13.72,992.73 14.60,993.21 14.82,993.27 12.60,994.10 -0.20,994.10 -0.20,990.10 -0.20,994.10"/>
+        <lane id=":harmon_c3_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="-0.20,983.60 12.60,983.60" outlineShape="-0.30,981.60 12.70,981.60 12.96,985.27 13.08,985.60 -0.20,985.60 -0.20,981.60 -0.20,985.60"/>
     </edge>
     <edge id=":harmon_c4" function="crossing" crossingEdges="sb_harmon_tropicana">
-        <lane id=":harmon_c4_0" index="0" allow="pedestrian" speed="2.78" length="9.60" width="4.00" shape="-12.60,992.10 -3.00,992.10" outlineShape="-12.70,990.10 -3.00,990.10 -3.00,994.10 -3.00,990.10 -3.00,994.10 -12.60,994.10 -14.82,993.27 -14.60,993.21 -13.73,992.73 -13.10,992.04 -12.73,991.17"/>
+        <lane id=":harmon_c4_0" index="0" allow="pedestrian" speed="2.78" length="9.60" width="4.00" shape="-12.60,983.60 -3.00,983.60" outlineShape="-12.70,981.60 -3.00,981.60 -3.00,985.60 -3.00,981.60 -3.00,985.60 -13.08,985.60 -12.96,985.27"/>
     </edge>
     <edge id=":harmon_c5" function="crossing" crossingEdges="harmon_west_out harmon_west_in">
-        <lane id=":harmon_c5_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="-15.10,1006.40 -15.10,993.60" outlineShape="-17.10,1006.40 -17.10,993.60 -15.73,993.50 -14.60,993.21 -13.73,992.73 -13.10,992.04 -13.10,1007.96 -13.72,1007.27 -14.60,1006.79 -15.72,1006.50"/>
+        <lane id=":harmon_c5_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="-23.60,1006.40 -23.60,993.60" outlineShape="-25.60,1006.40 -25.60,993.60 -21.63,993.27 -21.60,1006.74"/>
     </edge>
     <edge id=":harmon_w0" function="walkingarea">
-        <lane id=":harmon_w0_0" index="0" allow="pedestrian" speed="2.78" length="3.29" width="4.00" shape="-17.10,1006.40 -17.10,1008.40 -15.60,1009.90 -12.60,1009.90 -12.73,1008.83 -13.10,1007.96 -13.72,1007.27 -14.60,1006.79 -15.72,1006.50"/>
+        <lane id=":harmon_w0_0" index="0" allow="pedestrian" speed="2.78" length="11.11" width="4.00" shape="-25.60,1006.40 -25.60,1008.40 -15.60,1018.40 -12.60,1018.40 -12.96,1014.73 -14.04,1011.73 -15.85,1009.40 -18.38,1007.73 -21.63,1006.73"/>
     </edge>
     <edge id=":harmon_w1" function="walkingarea">
-        <lane id=":harmon_w1_0" index="0" allow="pedestrian" speed="2.78" length="3.29" width="4.00" shape="12.60,1009.90 15.60,1009.90 17.10,1008.40 17.10,1006.40 15.72,1006.50 14.60,1006.79 13.72,1007.27 13.10,1007.96 12.72,1008.83"/>
+        <lane id=":harmon_w1_0" index="0" allow="pedestrian" speed="2.78" length="11.11" width="4.00" shape="12.60,1018.40 15.60,1018.40 25.60,1008.40 25.60,1006.40 21.63,1006.73 18.38,1007.73 15.85,1009.40 14.04,1011.73 12.96,1014.73"/>
     </edge>
     <edge id=":harmon_w2" function="walkingarea">
-        <lane id=":harmon_w2_0" index="0" allow="pedestrian" speed="2.78" length="3.29" width="4.00" shape="17.10,993.60 17.10,991.60 15.60,990.10 12.60,990.10 12.73,991.17 13.10,992.04 13.72,992.73 14.60,993.21 15.72,993.50"/>
+        <lane id=":harmon_w2_0" index="0" allow="pedestrian" speed="2.78" length="11.11" width="4.00" shape="25.60,993.60 25.60,991.60 15.60,981.60 12.60,981.60 12.96,985.27 14.04,988.27 15.85,990.60 18.38,992.27 21.63,993.27"/>
     </edge>
     <edge id=":harmon_w3" function="walkingarea">
-        <lane id=":harmon_w3_0" index="0" allow="pedestrian" speed="2.78" length="3.29" width="4.00" shape="-12.60,990.10 -15.60,990.10 -17.10,991.60 -17.10,993.60 -15.73,993.50 -14.60,993.21 -13.73,992.73 -13.10,992.04 -12.73,991.17"/>
+        <lane id=":harmon_w3_0" index="0" allow="pedestrian" speed="2.78" length="11.11" width="4.00" shape="-12.60,981.60 -15.60,981.60 -25.60,991.60 -25.60,993.60 -21.63,993.27 -18.38,992.27 -15.85,990.60 -14.04,988.27 -12.96,985.27"/>
     </edge>
     <edge id=":harmon_w4" function="walkingarea">
-        <lane id=":harmon_w4_0" index="0" allow="pedestrian" speed="2.78" length="2.80" width="4.00" shape="3.00,1005.90 3.00,1009.90 0.20,1009.90 0.20,1005.90"/>
+        <lane id=":harmon_w4_0" index="0" allow="pedestrian" speed="2.78" length="2.80" width="4.00" shape="3.00,1014.40 3.00,1018.40 0.20,1018.40 0.20,1014.40"/>
     </edge>
     <edge id=":harmon_w5" function="walkingarea">
-        <lane id=":harmon_w5_0" index="0" allow="pedestrian" speed="2.78" length="2.80" width="4.00" shape="-3.00,994.10 -3.00,990.10 -0.20,990.10 -0.20,994.10"/>
+        <lane id=":harmon_w5_0" index="0" allow="pedestrian" speed="2.78" length="2.80" width="4.00" shape="-3.00,985.60 -3.00,981.60 -0.20,981.60 -0.20,985.60"/>
     </edge>
     <edge id=":harmon_east_w0" function="walkingarea">
         <lane id=":harmon_east_w0_0" index="0" allow="pedestrian" speed="2.78" length="14.80" width="2.00" shape="250.00,1006.40 250.00,1008.40 250.00,991.60 250.00,993.60"/>
@@ -418,106 +418,106 @@
         <lane id=":nb_start_0_0" index="0" disallow="pedestrian" speed="10.60" length="4.11" width="3.20" shape="5.30,-4.00 4.87,-2.86 4.67,-2.05 4.60,-1.22 4.60,0.00"/>
     </edge>
     <edge id=":sands_0" function="internal">
-        <lane id=":sands_0_0" index="0" disallow="pedestrian" speed="6.51" length="4.87" width="3.20" shape="-11.00,2159.90 -11.38,2157.67 -12.53,2156.07 -13.10,2155.79"/>
+        <lane id=":sands_0_0" index="0" disallow="pedestrian" speed="10.00" length="18.71" width="3.20" shape="-11.00,2168.40 -11.91,2162.45 -14.65,2158.20 -19.21,2155.65 -21.60,2155.33"/>
     </edge>
     <edge id=":sands_1" function="internal">
-        <lane id=":sands_1_0" index="0" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="-11.00,2159.90 -11.00,2140.10"/>
-        <lane id=":sands_1_1" index="1" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="-7.80,2159.90 -7.80,2140.10"/>
-        <lane id=":sands_1_2" index="2" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="-4.60,2159.90 -4.60,2140.10"/>
+        <lane id=":sands_1_0" index="0" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="-11.00,2168.40 -11.00,2131.60"/>
+        <lane id=":sands_1_1" index="1" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="-7.80,2168.40 -7.80,2131.60"/>
+        <lane id=":sands_1_2" index="2" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="-4.60,2168.40 -4.60,2131.60"/>
     </edge>
     <edge id=":sands_4" function="internal">
-        <lane id=":sands_4_0" index="0" disallow="pedestrian" speed="10.35" length="8.40" width="3.20" shape="-1.40,2159.90 -0.24,2154.87 2.01,2152.54"/>
+        <lane id=":sands_4_0" index="0" disallow="pedestrian" speed="12.82" length="11.66" width="3.20" shape="-1.40,2168.40 0.29,2159.65 2.02,2157.51"/>
     </edge>
     <edge id=":sands_18" function="internal">
-        <lane id=":sands_18_0" index="0" disallow="pedestrian" speed="6.51" length="4.18" width="3.20" shape="-13.10,2155.79 -14.43,2155.12 -17.10,2154.80"/>
+        <lane id=":sands_18_0" index="0" disallow="pedestrian" speed="10.00" length="4.04" width="3.20" shape="-21.60,2155.33 -25.60,2154.80"/>
     </edge>
     <edge id=":sands_19" function="internal">
-        <lane id=":sands_19_0" index="0" disallow="pedestrian" speed="10.35" length="16.05" width="3.20" shape="2.01,2152.54 3.22,2151.28 9.01,2149.12 17.10,2148.40"/>
+        <lane id=":sands_19_0" index="0" disallow="pedestrian" speed="12.82" length="26.41" width="3.20" shape="2.02,2157.51 5.35,2153.40 13.79,2149.65 25.60,2148.40"/>
     </edge>
     <edge id=":sands_5" function="internal">
-        <lane id=":sands_5_0" index="0" disallow="pedestrian" speed="6.51" length="4.43" width="3.20" shape="17.10,2154.80 14.43,2155.12 12.87,2155.90"/>
+        <lane id=":sands_5_0" index="0" disallow="pedestrian" speed="10.00" length="18.70" width="3.20" shape="25.60,2154.80 19.21,2155.65 14.65,2158.20 11.91,2162.45 11.61,2164.40"/>
     </edge>
     <edge id=":sands_6" function="internal">
-        <lane id=":sands_6_0" index="0" disallow="pedestrian" speed="13.90" length="34.20" width="3.20" shape="17.10,2154.80 -17.10,2154.80"/>
-        <lane id=":sands_6_1" index="1" disallow="pedestrian" speed="13.90" length="34.20" width="3.20" shape="17.10,2151.60 -17.10,2151.60"/>
+        <lane id=":sands_6_0" index="0" disallow="pedestrian" speed="13.90" length="51.20" width="3.20" shape="25.60,2154.80 -25.60,2154.80"/>
+        <lane id=":sands_6_1" index="1" disallow="pedestrian" speed="13.90" length="51.20" width="3.20" shape="25.60,2151.60 -25.60,2151.60"/>
     </edge>
     <edge id=":sands_8" function="internal">
-        <lane id=":sands_8_0" index="0" disallow="pedestrian" speed="10.91" length="9.31" width="3.20" shape="17.10,2151.60 7.82,2150.90"/>
+        <lane id=":sands_8_0" index="0" disallow="pedestrian" speed="13.26" length="7.47" width="3.20" shape="25.60,2151.60 18.16,2150.90"/>
     </edge>
     <edge id=":sands_20" function="internal">
-        <lane id=":sands_20_0" index="0" disallow="pedestrian" speed="6.51" length="4.62" width="3.20" shape="12.87,2155.90 12.52,2156.08 11.38,2157.67 11.00,2159.90"/>
+        <lane id=":sands_20_0" index="0" disallow="pedestrian" speed="10.00" length="4.05" width="3.20" shape="11.61,2164.40 11.00,2168.40"/>
     </edge>
     <edge id=":sands_21" function="internal">
-        <lane id=":sands_21_0" index="0" disallow="pedestrian" speed="10.91" length="17.97" width="3.20" shape="7.82,2150.90 7.61,2150.88 0.83,2148.72 -3.24,2145.13 -4.60,2140.10"/>
+        <lane id=":sands_21_0" index="0" disallow="pedestrian" speed="13.26" length="33.34" width="3.20" shape="18.16,2150.90 12.39,2150.35 2.95,2146.60 -2.71,2140.35 -4.60,2131.60"/>
     </edge>
     <edge id=":sands_9" function="internal">
-        <lane id=":sands_9_0" index="0" disallow="pedestrian" speed="6.51" length="4.87" width="3.20" shape="11.00,2140.10 11.38,2142.33 12.53,2143.93 13.10,2144.21"/>
+        <lane id=":sands_9_0" index="0" disallow="pedestrian" speed="10.00" length="18.71" width="3.20" shape="11.00,2131.60 11.91,2137.55 14.65,2141.80 19.21,2144.35 21.60,2144.67"/>
     </edge>
     <edge id=":sands_10" function="internal">
-        <lane id=":sands_10_0" index="0" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="11.00,2140.10 11.00,2159.90"/>
-        <lane id=":sands_10_1" index="1" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="7.80,2140.10 7.80,2159.90"/>
-        <lane id=":sands_10_2" index="2" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="4.60,2140.10 4.60,2159.90"/>
+        <lane id=":sands_10_0" index="0" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="11.00,2131.60 11.00,2168.40"/>
+        <lane id=":sands_10_1" index="1" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="7.80,2131.60 7.80,2168.40"/>
+        <lane id=":sands_10_2" index="2" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="4.60,2131.60 4.60,2168.40"/>
     </edge>
     <edge id=":sands_13" function="internal">
-        <lane id=":sands_13_0" index="0" disallow="pedestrian" speed="10.35" length="8.40" width="3.20" shape="1.40,2140.10 0.24,2145.13 -2.01,2147.46"/>
+        <lane id=":sands_13_0" index="0" disallow="pedestrian" speed="12.82" length="11.66" width="3.20" shape="1.40,2131.60 -0.29,2140.35 -2.02,2142.49"/>
     </edge>
     <edge id=":sands_22" function="internal">
-        <lane id=":sands_22_0" index="0" disallow="pedestrian" speed="6.51" length="4.18" width="3.20" shape="13.10,2144.21 14.43,2144.88 17.10,2145.20"/>
+        <lane id=":sands_22_0" index="0" disallow="pedestrian" speed="10.00" length="4.04" width="3.20" shape="21.60,2144.67 25.60,2145.20"/>
     </edge>
     <edge id=":sands_23" function="internal">
-        <lane id=":sands_23_0" index="0" disallow="pedestrian" speed="10.35" length="16.05" width="3.20" shape="-2.01,2147.46 -3.22,2148.72 -9.01,2150.88 -17.10,2151.60"/>
+        <lane id=":sands_23_0" index="0" disallow="pedestrian" speed="12.82" length="26.41" width="3.20" shape="-2.02,2142.49 -5.35,2146.60 -13.79,2150.35 -25.60,2151.60"/>
     </edge>
     <edge id=":sands_14" function="internal">
-        <lane id=":sands_14_0" index="0" disallow="pedestrian" speed="6.51" length="4.43" width="3.20" shape="-17.10,2145.20 -14.43,2144.88 -12.87,2144.10"/>
+        <lane id=":sands_14_0" index="0" disallow="pedestrian" speed="10.00" length="18.70" width="3.20" shape="-25.60,2145.20 -19.21,2144.35 -14.65,2141.80 -11.91,2137.55 -11.61,2135.60"/>
     </edge>
     <edge id=":sands_15" function="internal">
-        <lane id=":sands_15_0" index="0" disallow="pedestrian" speed="13.90" length="34.20" width="3.20" shape="-17.10,2145.20 17.10,2145.20"/>
-        <lane id=":sands_15_1" index="1" disallow="pedestrian" speed="13.90" length="34.20" width="3.20" shape="-17.10,2148.40 17.10,2148.40"/>
+        <lane id=":sands_15_0" index="0" disallow="pedestrian" speed="13.90" length="51.20" width="3.20" shape="-25.60,2145.20 25.60,2145.20"/>
+        <lane id=":sands_15_1" index="1" disallow="pedestrian" speed="13.90" length="51.20" width="3.20" shape="-25.60,2148.40 25.60,2148.40"/>
     </edge>
     <edge id=":sands_17" function="internal">
-        <lane id=":sands_17_0" index="0" disallow="pedestrian" speed="10.91" length="9.31" width="3.20" shape="-17.10,2148.40 -7.82,2149.10"/>
+        <lane id=":sands_17_0" index="0" disallow="pedestrian" speed="13.26" length="7.47" width="3.20" shape="-25.60,2148.40 -18.16,2149.10"/>
     </edge>
     <edge id=":sands_24" function="internal">
-        <lane id=":sands_24_0" index="0" disallow="pedestrian" speed="6.51" length="4.62" width="3.20" shape="-12.87,2144.10 -12.53,2143.92 -11.38,2142.33 -11.00,2140.10"/>
+        <lane id=":sands_24_0" index="0" disallow="pedestrian" speed="10.00" length="4.05" width="3.20" shape="-11.61,2135.60 -11.00,2131.60"/>
     </edge>
     <edge id=":sands_25" function="internal">
-        <lane id=":sands_25_0" index="0" disallow="pedestrian" speed="10.91" length="17.97" width="3.20" shape="-7.82,2149.10 -7.61,2149.12 -0.83,2151.28 3.24,2154.87 4.60,2159.90"/>
+        <lane id=":sands_25_0" index="0" disallow="pedestrian" speed="13.26" length="33.34" width="3.20" shape="-18.16,2149.10 -12.39,2149.65 -2.95,2153.40 2.71,2159.65 4.60,2168.40"/>
     </edge>
     <edge id=":sands_c0" function="crossing" crossingEdges="sb_sands_pocket">
-        <lane id=":sands_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="0.20,2157.90 -12.60,2157.90" outlineShape="0.30,2159.90 -12.70,2159.90 -12.73,2158.83 -13.10,2157.96 -13.73,2157.28 -14.60,2156.79 -14.82,2156.73 -12.60,2155.90 0.20,2155.90 0.20,2159.90 0.20,2155.90"/>
+        <lane id=":sands_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="0.20,2166.40 -12.60,2166.40" outlineShape="0.30,2168.40 -12.60,2168.40 -12.96,2164.73 -13.08,2164.40 0.20,2164.40 0.20,2168.40 0.20,2164.40"/>
     </edge>
     <edge id=":sands_c1" function="crossing" crossingEdges="nb_north">
-        <lane id=":sands_c1_0" index="0" allow="pedestrian" speed="2.78" length="9.60" width="4.00" shape="12.60,2157.90 3.00,2157.90" outlineShape="12.70,2159.90 3.00,2159.90 3.00,2155.90 3.00,2159.90 3.00,2155.90 12.60,2155.90 14.82,2156.73 14.60,2156.79 13.72,2157.28 13.10,2157.96 12.72,2158.83"/>
+        <lane id=":sands_c1_0" index="0" allow="pedestrian" speed="2.78" length="9.60" width="4.00" shape="12.60,2166.40 3.00,2166.40" outlineShape="12.70,2168.40 3.00,2168.40 3.00,2164.40 3.00,2168.40 3.00,2164.40 13.08,2164.40 12.96,2164.73"/>
     </edge>
     <edge id=":sands_c2" function="crossing" crossingEdges="sands_east_out sands_east_in">
-        <lane id=":sands_c2_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="15.10,2143.60 15.10,2156.40" outlineShape="17.10,2143.50 17.10,2156.50 15.72,2156.50 14.60,2156.79 13.72,2157.28 13.10,2157.96 13.10,2142.04 13.73,2142.72 14.60,2143.21 15.72,2143.50"/>
+        <lane id=":sands_c2_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="23.60,2143.60 23.60,2156.40" outlineShape="25.60,2143.50 25.60,2156.50 21.63,2156.73 21.60,2143.26"/>
     </edge>
     <edge id=":sands_c3" function="crossing" crossingEdges="nb_sands_pocket">
-        <lane id=":sands_c3_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="-0.20,2142.10 12.60,2142.10" outlineShape="-0.30,2140.10 12.70,2140.10 12.73,2141.17 13.10,2142.04 13.73,2142.72 14.60,2143.21 14.82,2143.27 12.60,2144.10 -0.20,2144.10 -0.20,2140.10 -0.20,2144.10"/>
+        <lane id=":sands_c3_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="-0.20,2133.60 12.60,2133.60" outlineShape="-0.30,2131.60 12.60,2131.60 12.96,2135.27 13.08,2135.60 -0.20,2135.60 -0.20,2131.60 -0.20,2135.60"/>
     </edge>
     <edge id=":sands_c4" function="crossing" crossingEdges="sb_sands_flamingo">
-        <lane id=":sands_c4_0" index="0" allow="pedestrian" speed="2.78" length="9.60" width="4.00" shape="-12.60,2142.10 -3.00,2142.10" outlineShape="-12.70,2140.10 -3.00,2140.10 -3.00,2144.10 -3.00,2140.10 -3.00,2144.10 -12.60,2144.10 -14.82,2143.27 -14.60,2143.21 -13.73,2142.72 -13.10,2142.04 -12.73,2141.17"/>
+        <lane id=":sands_c4_0" index="0" allow="pedestrian" speed="2.78" length="9.60" width="4.00" shape="-12.60,2133.60 -3.00,2133.60" outlineShape="-12.70,2131.60 -3.00,2131.60 -3.00,2135.60 -3.00,2131.60 -3.00,2135.60 -13.08,2135.60 -12.96,2135.27"/>
     </edge>
     <edge id=":sands_c5" function="crossing" crossingEdges="sands_west_out sands_west_in">
-        <lane id=":sands_c5_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="-15.10,2156.40 -15.10,2143.60" outlineShape="-17.10,2156.50 -17.10,2143.50 -15.73,2143.50 -14.60,2143.21 -13.73,2142.72 -13.10,2142.04 -13.10,2157.96 -13.73,2157.28 -14.60,2156.79 -15.72,2156.50"/>
+        <lane id=":sands_c5_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="-23.60,2156.40 -23.60,2143.60" outlineShape="-25.60,2156.50 -25.60,2143.50 -21.63,2143.27 -21.60,2156.74"/>
     </edge>
     <edge id=":sands_w0" function="walkingarea">
-        <lane id=":sands_w0_0" index="0" allow="pedestrian" speed="2.78" length="3.29" width="4.00" shape="-17.10,2156.40 -17.10,2158.40 -15.60,2159.90 -12.60,2159.90 -12.73,2158.83 -13.10,2157.96 -13.73,2157.28 -14.60,2156.79 -15.72,2156.50"/>
+        <lane id=":sands_w0_0" index="0" allow="pedestrian" speed="2.78" length="11.11" width="4.00" shape="-25.60,2156.40 -25.60,2158.40 -15.60,2168.40 -12.60,2168.40 -12.96,2164.73 -14.04,2161.73 -15.85,2159.40 -18.38,2157.73 -21.63,2156.73"/>
     </edge>
     <edge id=":sands_w1" function="walkingarea">
-        <lane id=":sands_w1_0" index="0" allow="pedestrian" speed="2.78" length="3.29" width="4.00" shape="12.60,2159.90 15.60,2159.90 17.10,2158.40 17.10,2156.40 15.72,2156.50 14.60,2156.79 13.72,2157.28 13.10,2157.96 12.72,2158.83"/>
+        <lane id=":sands_w1_0" index="0" allow="pedestrian" speed="2.78" length="11.11" width="4.00" shape="12.60,2168.40 15.60,2168.40 25.60,2158.40 25.60,2156.40 21.63,2156.73 18.38,2157.73 15.85,2159.40 14.04,2161.73 12.96,2164.73"/>
     </edge>
     <edge id=":sands_w2" function="walkingarea">
-        <lane id=":sands_w2_0" index="0" allow="pedestrian" speed="2.78" length="3.29" width="4.00" shape="17.10,2143.60 17.10,2141.60 15.60,2140.10 12.60,2140.10 12.73,2141.17 13.10,2142.04 13.73,2142.72 14.60,2143.21 15.72,2143.50"/>
+        <lane id=":sands_w2_0" index="0" allow="pedestrian" speed="2.78" length="11.11" width="4.00" shape="25.60,2143.60 25.60,2141.60 15.60,2131.60 12.60,2131.60 12.96,2135.27 14.04,2138.27 15.85,2140.60 18.38,2142.27 21.63,2143.27"/>
     </edge>
     <edge id=":sands_w3" function="walkingarea">
-        <lane id=":sands_w3_0" index="0" allow="pedestrian" speed="2.78" length="3.29" width="4.00" shape="-12.60,2140.10 -15.60,2140.10 -17.10,2141.60 -17.10,2143.60 -15.73,2143.50 -14.60,2143.21 -13.73,2142.72 -13.10,2142.04 -12.73,2141.17"/>
+        <lane id=":sands_w3_0" index="0" allow="pedestrian" speed="2.78" length="11.11" width="4.00" shape="-12.60,2131.60 -15.60,2131.60 -25.60,2141.60 -25.60,2143.60 -21.63,2143.27 -18.38,2142.27 -15.85,2140.60 -14.04,2138.27 -12.96,2135.27"/>
     </edge>
     <edge id=":sands_w4" function="walkingarea">
-        <lane id=":sands_w4_0" index="0" allow="pedestrian" speed="2.78" length="2.80" width="4.00" shape="3.00,2155.90 3.00,2159.90 0.20,2159.90 0.20,2155.90"/>
+        <lane id=":sands_w4_0" index="0" allow="pedestrian" speed="2.78" length="2.80" width="4.00" shape="3.00,2164.40 3.00,2168.40 0.20,2168.40 0.20,2164.40"/>
     </edge>
     <edge id=":sands_w5" function="walkingarea">
-        <lane id=":sands_w5_0" index="0" allow="pedestrian" speed="2.78" length="2.80" width="4.00" shape="-3.00,2144.10 -3.00,2140.10 -0.20,2140.10 -0.20,2144.10"/>
+        <lane id=":sands_w5_0" index="0" allow="pedestrian" speed="2.78" length="2.80" width="4.00" shape="-3.00,2135.60 -3.00,2131.60 -0.20,2131.60 -0.20,2135.60"/>
     </edge>
     <edge id=":sands_east_w0" function="walkingarea">
         <lane id=":sands_east_w0_0" index="0" allow="pedestrian" speed="2.78" length="14.80" width="2.00" shape="250.00,2156.40 250.00,2158.40 250.00,2141.60 250.00,2143.60"/>
@@ -550,106 +550,106 @@
         <lane id=":sb_start_0_0" index="0" disallow="pedestrian" speed="10.60" length="4.11" width="3.20" shape="-5.30,2604.00 -4.87,2602.86 -4.67,2602.05 -4.60,2601.22 -4.60,2600.00"/>
     </edge>
     <edge id=":tropicana_0" function="internal">
-        <lane id=":tropicana_0_0" index="0" disallow="pedestrian" speed="6.51" length="4.87" width="3.20" shape="-11.00,459.90 -11.38,457.67 -12.53,456.07 -13.10,455.79"/>
+        <lane id=":tropicana_0_0" index="0" disallow="pedestrian" speed="10.00" length="18.71" width="3.20" shape="-11.00,468.40 -11.91,462.45 -14.65,458.20 -19.21,455.65 -21.60,455.33"/>
     </edge>
     <edge id=":tropicana_1" function="internal">
-        <lane id=":tropicana_1_0" index="0" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="-11.00,459.90 -11.00,440.10"/>
-        <lane id=":tropicana_1_1" index="1" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="-7.80,459.90 -7.80,440.10"/>
-        <lane id=":tropicana_1_2" index="2" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="-4.60,459.90 -4.60,440.10"/>
+        <lane id=":tropicana_1_0" index="0" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="-11.00,468.40 -11.00,431.60"/>
+        <lane id=":tropicana_1_1" index="1" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="-7.80,468.40 -7.80,431.60"/>
+        <lane id=":tropicana_1_2" index="2" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="-4.60,468.40 -4.60,431.60"/>
     </edge>
     <edge id=":tropicana_4" function="internal">
-        <lane id=":tropicana_4_0" index="0" disallow="pedestrian" speed="10.35" length="8.40" width="3.20" shape="-1.40,459.90 -0.24,454.87 2.01,452.54"/>
+        <lane id=":tropicana_4_0" index="0" disallow="pedestrian" speed="12.82" length="11.66" width="3.20" shape="-1.40,468.40 0.29,459.65 2.02,457.51"/>
     </edge>
     <edge id=":tropicana_18" function="internal">
-        <lane id=":tropicana_18_0" index="0" disallow="pedestrian" speed="6.51" length="4.18" width="3.20" shape="-13.10,455.79 -14.43,455.12 -17.10,454.80"/>
+        <lane id=":tropicana_18_0" index="0" disallow="pedestrian" speed="10.00" length="4.04" width="3.20" shape="-21.60,455.33 -25.60,454.80"/>
     </edge>
     <edge id=":tropicana_19" function="internal">
-        <lane id=":tropicana_19_0" index="0" disallow="pedestrian" speed="10.35" length="16.05" width="3.20" shape="2.01,452.54 3.22,451.27 9.01,449.12 17.10,448.40"/>
+        <lane id=":tropicana_19_0" index="0" disallow="pedestrian" speed="12.82" length="26.41" width="3.20" shape="2.02,457.51 5.35,453.40 13.79,449.65 25.60,448.40"/>
     </edge>
     <edge id=":tropicana_5" function="internal">
-        <lane id=":tropicana_5_0" index="0" disallow="pedestrian" speed="6.51" length="4.43" width="3.20" shape="17.10,454.80 14.43,455.12 12.87,455.90"/>
+        <lane id=":tropicana_5_0" index="0" disallow="pedestrian" speed="10.00" length="18.70" width="3.20" shape="25.60,454.80 19.21,455.65 14.65,458.20 11.91,462.45 11.61,464.40"/>
     </edge>
     <edge id=":tropicana_6" function="internal">
-        <lane id=":tropicana_6_0" index="0" disallow="pedestrian" speed="13.90" length="34.20" width="3.20" shape="17.10,454.80 -17.10,454.80"/>
-        <lane id=":tropicana_6_1" index="1" disallow="pedestrian" speed="13.90" length="34.20" width="3.20" shape="17.10,451.60 -17.10,451.60"/>
+        <lane id=":tropicana_6_0" index="0" disallow="pedestrian" speed="13.90" length="51.20" width="3.20" shape="25.60,454.80 -25.60,454.80"/>
+        <lane id=":tropicana_6_1" index="1" disallow="pedestrian" speed="13.90" length="51.20" width="3.20" shape="25.60,451.60 -25.60,451.60"/>
     </edge>
     <edge id=":tropicana_8" function="internal">
-        <lane id=":tropicana_8_0" index="0" disallow="pedestrian" speed="10.91" length="9.31" width="3.20" shape="17.10,451.60 7.82,450.90"/>
+        <lane id=":tropicana_8_0" index="0" disallow="pedestrian" speed="13.26" length="7.47" width="3.20" shape="25.60,451.60 18.16,450.90"/>
     </edge>
     <edge id=":tropicana_20" function="internal">
-        <lane id=":tropicana_20_0" index="0" disallow="pedestrian" speed="6.51" length="4.62" width="3.20" shape="12.87,455.90 12.52,456.08 11.38,457.67 11.00,459.90"/>
+        <lane id=":tropicana_20_0" index="0" disallow="pedestrian" speed="10.00" length="4.05" width="3.20" shape="11.61,464.40 11.00,468.40"/>
     </edge>
     <edge id=":tropicana_21" function="internal">
-        <lane id=":tropicana_21_0" index="0" disallow="pedestrian" speed="10.91" length="17.97" width="3.20" shape="7.82,450.90 7.61,450.88 0.83,448.73 -3.24,445.13 -4.60,440.10"/>
+        <lane id=":tropicana_21_0" index="0" disallow="pedestrian" speed="13.26" length="33.34" width="3.20" shape="18.16,450.90 12.39,450.35 2.95,446.60 -2.71,440.35 -4.60,431.60"/>
     </edge>
     <edge id=":tropicana_9" function="internal">
-        <lane id=":tropicana_9_0" index="0" disallow="pedestrian" speed="6.51" length="4.87" width="3.20" shape="11.00,440.10 11.38,442.33 12.53,443.93 13.10,444.21"/>
+        <lane id=":tropicana_9_0" index="0" disallow="pedestrian" speed="10.00" length="18.71" width="3.20" shape="11.00,431.60 11.91,437.55 14.65,441.80 19.21,444.35 21.60,444.67"/>
     </edge>
     <edge id=":tropicana_10" function="internal">
-        <lane id=":tropicana_10_0" index="0" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="11.00,440.10 11.00,459.90"/>
-        <lane id=":tropicana_10_1" index="1" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="7.80,440.10 7.80,459.90"/>
-        <lane id=":tropicana_10_2" index="2" disallow="pedestrian" speed="15.60" length="19.80" width="3.20" shape="4.60,440.10 4.60,459.90"/>
+        <lane id=":tropicana_10_0" index="0" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="11.00,431.60 11.00,468.40"/>
+        <lane id=":tropicana_10_1" index="1" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="7.80,431.60 7.80,468.40"/>
+        <lane id=":tropicana_10_2" index="2" disallow="pedestrian" speed="15.60" length="36.80" width="3.20" shape="4.60,431.60 4.60,468.40"/>
     </edge>
     <edge id=":tropicana_13" function="internal">
-        <lane id=":tropicana_13_0" index="0" disallow="pedestrian" speed="10.35" length="8.40" width="3.20" shape="1.40,440.10 0.24,445.13 -2.01,447.46"/>
+        <lane id=":tropicana_13_0" index="0" disallow="pedestrian" speed="12.82" length="11.66" width="3.20" shape="1.40,431.60 -0.29,440.35 -2.02,442.49"/>
     </edge>
     <edge id=":tropicana_22" function="internal">
-        <lane id=":tropicana_22_0" index="0" disallow="pedestrian" speed="6.51" length="4.18" width="3.20" shape="13.10,444.21 14.43,444.88 17.10,445.20"/>
+        <lane id=":tropicana_22_0" index="0" disallow="pedestrian" speed="10.00" length="4.04" width="3.20" shape="21.60,444.67 25.60,445.20"/>
     </edge>
     <edge id=":tropicana_23" function="internal">
-        <lane id=":tropicana_23_0" index="0" disallow="pedestrian" speed="10.35" length="16.05" width="3.20" shape="-2.01,447.46 -3.22,448.73 -9.01,450.88 -17.10,451.60"/>
+        <lane id=":tropicana_23_0" index="0" disallow="pedestrian" speed="12.82" length="26.41" width="3.20" shape="-2.02,442.49 -5.35,446.60 -13.79,450.35 -25.60,451.60"/>
     </edge>
     <edge id=":tropicana_14" function="internal">
-        <lane id=":tropicana_14_0" index="0" disallow="pedestrian" speed="6.51" length="4.43" width="3.20" shape="-17.10,445.20 -14.43,444.88 -12.87,444.10"/>
+        <lane id=":tropicana_14_0" index="0" disallow="pedestrian" speed="10.00" length="18.70" width="3.20" shape="-25.60,445.20 -19.21,444.35 -14.65,441.80 -11.91,437.55 -11.61,435.60"/>
     </edge>
     <edge id=":tropicana_15" function="internal">
-        <lane id=":tropicana_15_0" index="0" disallow="pedestrian" speed="13.90" length="34.20" width="3.20" shape="-17.10,445.20 17.10,445.20"/>
-        <lane id=":tropicana_15_1" index="1" disallow="pedestrian" speed="13.90" length="34.20" width="3.20" shape="-17.10,448.40 17.10,448.40"/>
+        <lane id=":tropicana_15_0" index="0" disallow="pedestrian" speed="13.90" length="51.20" width="3.20" shape="-25.60,445.20 25.60,445.20"/>
+        <lane id=":tropicana_15_1" index="1" disallow="pedestrian" speed="13.90" length="51.20" width="3.20" shape="-25.60,448.40 25.60,448.40"/>
     </edge>
     <edge id=":tropicana_17" function="internal">
-        <lane id=":tropicana_17_0" index="0" disallow="pedestrian" speed="10.91" length="9.31" width="3.20" shape="-17.10,448.40 -7.82,449.10"/>
+        <lane id=":tropicana_17_0" index="0" disallow="pedestrian" speed="13.26" length="7.47" width="3.20" shape="-25.60,448.40 -18.16,449.10"/>
     </edge>
     <edge id=":tropicana_24" function="internal">
-        <lane id=":tropicana_24_0" index="0" disallow="pedestrian" speed="6.51" length="4.62" width="3.20" shape="-12.87,444.10 -12.52,443.92 -11.38,442.33 -11.00,440.10"/>
+        <lane id=":tropicana_24_0" index="0" disallow="pedestrian" speed="10.00" length="4.05" width="3.20" shape="-11.61,435.60 -11.00,431.60"/>
     </edge>
     <edge id=":tropicana_25" function="internal">
-        <lane id=":tropicana_25_0" index="0" disallow="pedestrian" speed="10.91" length="17.97" width="3.20" shape="-7.82,449.10 -7.61,449.12 -0.82,451.27 3.24,454.87 4.60,459.90"/>
+        <lane id=":tropicana_25_0" index="0" disallow="pedestrian" speed="13.26" length="33.34" width="3.20" shape="-18.16,449.10 -12.39,449.65 -2.95,453.40 2.71,459.65 4.60,468.40"/>
     </edge>
     <edge id=":tropicana_c0" function="crossing" crossingEdges="sb_tropicana_pocket">
-        <lane id=":tropicana_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="0.20,457.90 -12.60,457.90" outlineShape="0.30,459.90 -12.70,459.90 -12.73,458.83 -13.10,457.96 -13.72,457.28 -14.60,456.79 -14.82,456.73 -12.60,455.90 0.20,455.90 0.20,459.90 0.20,455.90"/>
+        <lane id=":tropicana_c0_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="0.20,466.40 -12.60,466.40" outlineShape="0.30,468.40 -12.60,468.40 -12.96,464.73 -13.08,464.40 0.20,464.40 0.20,468.40 0.20,464.40"/>
     </edge>
     <edge id=":tropicana_c1" function="crossing" crossingEdges="nb_tropicana_hotelE">
-        <lane id=":tropicana_c1_0" index="0" allow="pedestrian" speed="2.78" length="9.60" width="4.00" shape="12.60,457.90 3.00,457.90" outlineShape="12.70,459.90 3.00,459.90 3.00,455.90 3.00,459.90 3.00,455.90 12.60,455.90 14.82,456.73 14.60,456.79 13.72,457.27 13.10,457.96 12.72,458.83"/>
+        <lane id=":tropicana_c1_0" index="0" allow="pedestrian" speed="2.78" length="9.60" width="4.00" shape="12.60,466.40 3.00,466.40" outlineShape="12.70,468.40 3.00,468.40 3.00,464.40 3.00,468.40 3.00,464.40 13.08,464.40 12.96,464.73"/>
     </edge>
     <edge id=":tropicana_c2" function="crossing" crossingEdges="tropicana_east_out tropicana_east_in">
-        <lane id=":tropicana_c2_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="15.10,443.60 15.10,456.40" outlineShape="17.10,443.60 17.10,456.40 15.72,456.50 14.60,456.79 13.72,457.27 13.10,457.96 13.10,442.04 13.72,442.72 14.60,443.21 15.72,443.50"/>
+        <lane id=":tropicana_c2_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="23.60,443.60 23.60,456.40" outlineShape="25.60,443.60 25.60,456.40 21.63,456.73 21.60,443.26"/>
     </edge>
     <edge id=":tropicana_c3" function="crossing" crossingEdges="nb_tropicana_pocket">
-        <lane id=":tropicana_c3_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="-0.20,442.10 12.60,442.10" outlineShape="-0.30,440.10 12.70,440.10 12.73,441.17 13.10,442.04 13.72,442.72 14.60,443.21 14.82,443.27 12.60,444.10 -0.20,444.10 -0.20,440.10 -0.20,444.10"/>
+        <lane id=":tropicana_c3_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="-0.20,433.60 12.60,433.60" outlineShape="-0.30,431.60 12.70,431.60 12.96,435.27 13.08,435.60 -0.20,435.60 -0.20,431.60 -0.20,435.60"/>
     </edge>
     <edge id=":tropicana_c4" function="crossing" crossingEdges="sb_south">
-        <lane id=":tropicana_c4_0" index="0" allow="pedestrian" speed="2.78" length="9.60" width="4.00" shape="-12.60,442.10 -3.00,442.10" outlineShape="-12.70,440.10 -3.00,440.10 -3.00,444.10 -3.00,440.10 -3.00,444.10 -12.60,444.10 -14.82,443.27 -14.60,443.21 -13.72,442.73 -13.10,442.04 -12.72,441.17"/>
+        <lane id=":tropicana_c4_0" index="0" allow="pedestrian" speed="2.78" length="9.60" width="4.00" shape="-12.60,433.60 -3.00,433.60" outlineShape="-12.70,431.60 -3.00,431.60 -3.00,435.60 -3.00,431.60 -3.00,435.60 -13.08,435.60 -12.96,435.27"/>
     </edge>
     <edge id=":tropicana_c5" function="crossing" crossingEdges="tropicana_west_out tropicana_west_in">
-        <lane id=":tropicana_c5_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="-15.10,456.40 -15.10,443.60" outlineShape="-17.10,456.40 -17.10,443.60 -15.72,443.50 -14.60,443.21 -13.72,442.73 -13.10,442.04 -13.10,457.96 -13.72,457.28 -14.60,456.79 -15.72,456.50"/>
+        <lane id=":tropicana_c5_0" index="0" allow="pedestrian" speed="2.78" length="12.80" width="4.00" shape="-23.60,456.40 -23.60,443.60" outlineShape="-25.60,456.40 -25.60,443.60 -21.63,443.27 -21.60,456.74"/>
     </edge>
     <edge id=":tropicana_w0" function="walkingarea">
-        <lane id=":tropicana_w0_0" index="0" allow="pedestrian" speed="2.78" length="3.29" width="4.00" shape="-17.10,456.40 -17.10,458.40 -15.60,459.90 -12.60,459.90 -12.73,458.83 -13.10,457.96 -13.72,457.28 -14.60,456.79 -15.72,456.50"/>
+        <lane id=":tropicana_w0_0" index="0" allow="pedestrian" speed="2.78" length="11.11" width="4.00" shape="-25.60,456.40 -25.60,458.40 -15.60,468.40 -12.60,468.40 -12.96,464.73 -14.04,461.73 -15.85,459.40 -18.38,457.73 -21.63,456.73"/>
     </edge>
     <edge id=":tropicana_w1" function="walkingarea">
-        <lane id=":tropicana_w1_0" index="0" allow="pedestrian" speed="2.78" length="3.29" width="4.00" shape="12.60,459.90 15.60,459.90 17.10,458.40 17.10,456.40 15.72,456.50 14.60,456.79 13.72,457.27 13.10,457.96 12.72,458.83"/>
+        <lane id=":tropicana_w1_0" index="0" allow="pedestrian" speed="2.78" length="11.11" width="4.00" shape="12.60,468.40 15.60,468.40 25.60,458.40 25.60,456.40 21.63,456.73 18.38,457.73 15.85,459.40 14.04,461.73 12.96,464.73"/>
     </edge>
     <edge id=":tropicana_w2" function="walkingarea">
-        <lane id=":tropicana_w2_0" index="0" allow="pedestrian" speed="2.78" length="3.29" width="4.00" shape="17.10,443.60 17.10,441.60 15.60,440.10 12.60,440.10 12.73,441.17 13.10,442.04 13.72,442.72 14.60,443.21 15.72,443.50"/>
+        <lane id=":tropicana_w2_0" index="0" allow="pedestrian" speed="2.78" length="11.11" width="4.00" shape="25.60,443.60 25.60,441.60 15.60,431.60 12.60,431.60 12.96,435.27 14.04,438.27 15.85,440.60 18.38,442.27 21.63,443.27"/>
     </edge>
     <edge id=":tropicana_w3" function="walkingarea">
-        <lane id=":tropicana_w3_0" index="0" allow="pedestrian" speed="2.78" length="3.29" width="4.00" shape="-12.60,440.10 -15.60,440.10 -17.10,441.60 -17.10,443.60 -15.72,443.50 -14.60,443.21 -13.72,442.73 -13.10,442.04 -12.72,441.17"/>
+        <lane id=":tropicana_w3_0" index="0" allow="pedestrian" speed="2.78" length="11.11" width="4.00" shape="-12.60,431.60 -15.60,431.60 -25.60,441.60 -25.60,443.60 -21.63,443.27 -18.38,442.27 -15.85,440.60 -14.04,438.27 -12.96,435.27"/>
     </edge>
     <edge id=":tropicana_w4" function="walkingarea">
-        <lane id=":tropicana_w4_0" index="0" allow="pedestrian" speed="2.78" length="2.80" width="4.00" shape="3.00,455.90 3.00,459.90 0.20,459.90 0.20,455.90"/>
+        <lane id=":tropicana_w4_0" index="0" allow="pedestrian" speed="2.78" length="2.80" width="4.00" shape="3.00,464.40 3.00,468.40 0.20,468.40 0.20,464.40"/>
     </edge>
     <edge id=":tropicana_w5" function="walkingarea">
-        <lane id=":tropicana_w5_0" index="0" allow="pedestrian" speed="2.78" length="2.80" width="4.00" shape="-3.00,444.10 -3.00,440.10 -0.20,440.10 -0.20,444.10"/>
+        <lane id=":tropicana_w5_0" index="0" allow="pedestrian" speed="2.78" length="2.80" width="4.00" shape="-3.00,435.60 -3.00,431.60 -0.20,431.60 -0.20,435.60"/>
     </edge>
     <edge id=":tropicana_east_w0" function="walkingarea">
         <lane id=":tropicana_east_w0_0" index="0" allow="pedestrian" speed="2.78" length="14.80" width="2.00" shape="250.00,456.40 250.00,458.40 250.00,441.60 250.00,443.60"/>
@@ -677,44 +677,44 @@
     </edge>
 
     <edge id="flamingo_east_in" from="flamingo_east" to="flamingo" priority="2" type="cross">
-        <lane id="flamingo_east_in_0" index="0" allow="pedestrian" speed="13.90" length="232.90" width="2.00" shape="250.00,1607.40 17.10,1607.40"/>
-        <lane id="flamingo_east_in_1" index="1" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="250.00,1604.80 17.10,1604.80"/>
-        <lane id="flamingo_east_in_2" index="2" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="250.00,1601.60 17.10,1601.60"/>
+        <lane id="flamingo_east_in_0" index="0" allow="pedestrian" speed="13.90" length="224.40" width="2.00" shape="250.00,1607.40 25.60,1607.40"/>
+        <lane id="flamingo_east_in_1" index="1" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="250.00,1604.80 25.60,1604.80"/>
+        <lane id="flamingo_east_in_2" index="2" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="250.00,1601.60 25.60,1601.60"/>
     </edge>
     <edge id="flamingo_east_out" from="flamingo" to="flamingo_east" priority="2" type="cross">
-        <lane id="flamingo_east_out_0" index="0" allow="pedestrian" speed="13.90" length="232.90" width="2.00" shape="17.10,1592.60 250.00,1592.60"/>
-        <lane id="flamingo_east_out_1" index="1" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="17.10,1595.20 250.00,1595.20"/>
-        <lane id="flamingo_east_out_2" index="2" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="17.10,1598.40 250.00,1598.40"/>
+        <lane id="flamingo_east_out_0" index="0" allow="pedestrian" speed="13.90" length="224.40" width="2.00" shape="25.60,1592.60 250.00,1592.60"/>
+        <lane id="flamingo_east_out_1" index="1" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="25.60,1595.20 250.00,1595.20"/>
+        <lane id="flamingo_east_out_2" index="2" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="25.60,1598.40 250.00,1598.40"/>
     </edge>
     <edge id="flamingo_west_in" from="flamingo_west" to="flamingo" priority="2" type="cross">
-        <lane id="flamingo_west_in_0" index="0" allow="pedestrian" speed="13.90" length="232.90" width="2.00" shape="-250.00,1592.60 -17.10,1592.60"/>
-        <lane id="flamingo_west_in_1" index="1" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="-250.00,1595.20 -17.10,1595.20"/>
-        <lane id="flamingo_west_in_2" index="2" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="-250.00,1598.40 -17.10,1598.40"/>
+        <lane id="flamingo_west_in_0" index="0" allow="pedestrian" speed="13.90" length="224.40" width="2.00" shape="-250.00,1592.60 -25.60,1592.60"/>
+        <lane id="flamingo_west_in_1" index="1" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="-250.00,1595.20 -25.60,1595.20"/>
+        <lane id="flamingo_west_in_2" index="2" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="-250.00,1598.40 -25.60,1598.40"/>
     </edge>
     <edge id="flamingo_west_out" from="flamingo" to="flamingo_west" priority="2" type="cross">
-        <lane id="flamingo_west_out_0" index="0" allow="pedestrian" speed="13.90" length="232.90" width="2.00" shape="-17.10,1607.40 -250.00,1607.40"/>
-        <lane id="flamingo_west_out_1" index="1" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="-17.10,1604.80 -250.00,1604.80"/>
-        <lane id="flamingo_west_out_2" index="2" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="-17.10,1601.60 -250.00,1601.60"/>
+        <lane id="flamingo_west_out_0" index="0" allow="pedestrian" speed="13.90" length="224.40" width="2.00" shape="-25.60,1607.40 -250.00,1607.40"/>
+        <lane id="flamingo_west_out_1" index="1" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="-25.60,1604.80 -250.00,1604.80"/>
+        <lane id="flamingo_west_out_2" index="2" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="-25.60,1601.60 -250.00,1601.60"/>
     </edge>
     <edge id="harmon_east_in" from="harmon_east" to="harmon" priority="2" type="cross">
-        <lane id="harmon_east_in_0" index="0" allow="pedestrian" speed="13.90" length="232.90" width="2.00" shape="250.00,1007.40 17.10,1007.40"/>
-        <lane id="harmon_east_in_1" index="1" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="250.00,1004.80 17.10,1004.80"/>
-        <lane id="harmon_east_in_2" index="2" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="250.00,1001.60 17.10,1001.60"/>
+        <lane id="harmon_east_in_0" index="0" allow="pedestrian" speed="13.90" length="224.40" width="2.00" shape="250.00,1007.40 25.60,1007.40"/>
+        <lane id="harmon_east_in_1" index="1" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="250.00,1004.80 25.60,1004.80"/>
+        <lane id="harmon_east_in_2" index="2" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="250.00,1001.60 25.60,1001.60"/>
     </edge>
     <edge id="harmon_east_out" from="harmon" to="harmon_east" priority="2" type="cross">
-        <lane id="harmon_east_out_0" index="0" allow="pedestrian" speed="13.90" length="232.90" width="2.00" shape="17.10,992.60 250.00,992.60"/>
-        <lane id="harmon_east_out_1" index="1" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="17.10,995.20 250.00,995.20"/>
-        <lane id="harmon_east_out_2" index="2" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="17.10,998.40 250.00,998.40"/>
+        <lane id="harmon_east_out_0" index="0" allow="pedestrian" speed="13.90" length="224.40" width="2.00" shape="25.60,992.60 250.00,992.60"/>
+        <lane id="harmon_east_out_1" index="1" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="25.60,995.20 250.00,995.20"/>
+        <lane id="harmon_east_out_2" index="2" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="25.60,998.40 250.00,998.40"/>
     </edge>
     <edge id="harmon_west_in" from="harmon_west" to="harmon" priority="2" type="cross">
-        <lane id="harmon_west_in_0" index="0" allow="pedestrian" speed="13.90" length="232.90" width="2.00" shape="-250.00,992.60 -17.10,992.60"/>
-        <lane id="harmon_west_in_1" index="1" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="-250.00,995.20 -17.10,995.20"/>
-        <lane id="harmon_west_in_2" index="2" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="-250.00,998.40 -17.10,998.40"/>
+        <lane id="harmon_west_in_0" index="0" allow="pedestrian" speed="13.90" length="224.40" width="2.00" shape="-250.00,992.60 -25.60,992.60"/>
+        <lane id="harmon_west_in_1" index="1" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="-250.00,995.20 -25.60,995.20"/>
+        <lane id="harmon_west_in_2" index="2" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="-250.00,998.40 -25.60,998.40"/>
     </edge>
     <edge id="harmon_west_out" from="harmon" to="harmon_west" priority="2" type="cross">
-        <lane id="harmon_west_out_0" index="0" allow="pedestrian" speed="13.90" length="232.90" width="2.00" shape="-17.10,1007.40 -250.00,1007.40"/>
-        <lane id="harmon_west_out_1" index="1" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="-17.10,1004.80 -250.00,1004.80"/>
-        <lane id="harmon_west_out_2" index="2" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="-17.10,1001.60 -250.00,1001.60"/>
+        <lane id="harmon_west_out_0" index="0" allow="pedestrian" speed="13.90" length="224.40" width="2.00" shape="-25.60,1007.40 -250.00,1007.40"/>
+        <lane id="harmon_west_out_1" index="1" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="-25.60,1004.80 -250.00,1004.80"/>
+        <lane id="harmon_west_out_2" index="2" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="-25.60,1001.60 -250.00,1001.60"/>
     </edge>
     <edge id="hotelE_entry" from="hotelE_in" to="hotelE_a" priority="1" type="driveway">
         <lane id="hotelE_entry_0" index="0" disallow="pedestrian" speed="5.60" length="35.01" width="3.50" shape="17.60,621.63 50.59,633.35"/>
@@ -735,30 +735,30 @@
         <lane id="hotelW_porte_0" index="0" disallow="pedestrian" speed="5.60" length="130.00" width="3.50" shape="-51.75,1415.00 -51.75,1285.00"/>
     </edge>
     <edge id="nb_flamingo_pocket" from="flamingo_nbp" to="flamingo" priority="3" type="boulevard" shape="-0.20,1520.00 -0.20,1600.00">
-        <lane id="nb_flamingo_pocket_0" index="0" allow="pedestrian" speed="15.60" length="66.10" width="3.00" shape="14.10,1524.00 14.10,1590.10"/>
-        <lane id="nb_flamingo_pocket_1" index="1" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="11.00,1524.00 11.00,1590.10"/>
-        <lane id="nb_flamingo_pocket_2" index="2" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="7.80,1524.00 7.80,1590.10"/>
-        <lane id="nb_flamingo_pocket_3" index="3" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="4.60,1524.00 4.60,1590.10"/>
-        <lane id="nb_flamingo_pocket_4" index="4" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="1.40,1524.00 1.40,1590.10"/>
+        <lane id="nb_flamingo_pocket_0" index="0" allow="pedestrian" speed="15.60" length="57.60" width="3.00" shape="14.10,1524.00 14.10,1581.60"/>
+        <lane id="nb_flamingo_pocket_1" index="1" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="11.00,1524.00 11.00,1581.60"/>
+        <lane id="nb_flamingo_pocket_2" index="2" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="7.80,1524.00 7.80,1581.60"/>
+        <lane id="nb_flamingo_pocket_3" index="3" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="4.60,1524.00 4.60,1581.60"/>
+        <lane id="nb_flamingo_pocket_4" index="4" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="1.40,1524.00 1.40,1581.60"/>
     </edge>
     <edge id="nb_flamingo_sands" from="flamingo" to="sands_nbp" priority="3" type="boulevard" shape="3.00,1600.00 3.00,2070.00">
-        <lane id="nb_flamingo_sands_0" index="0" allow="pedestrian" speed="15.60" length="456.10" width="3.00" shape="14.10,1609.90 14.10,2066.00"/>
-        <lane id="nb_flamingo_sands_1" index="1" disallow="pedestrian" speed="15.60" length="456.10" width="3.20" shape="11.00,1609.90 11.00,2066.00"/>
-        <lane id="nb_flamingo_sands_2" index="2" disallow="pedestrian" speed="15.60" length="456.10" width="3.20" shape="7.80,1609.90 7.80,2066.00"/>
-        <lane id="nb_flamingo_sands_3" index="3" disallow="pedestrian" speed="15.60" length="456.10" width="3.20" shape="4.60,1609.90 4.60,2066.00"/>
+        <lane id="nb_flamingo_sands_0" index="0" allow="pedestrian" speed="15.60" length="447.60" width="3.00" shape="14.10,1618.40 14.10,2066.00"/>
+        <lane id="nb_flamingo_sands_1" index="1" disallow="pedestrian" speed="15.60" length="447.60" width="3.20" shape="11.00,1618.40 11.00,2066.00"/>
+        <lane id="nb_flamingo_sands_2" index="2" disallow="pedestrian" speed="15.60" length="447.60" width="3.20" shape="7.80,1618.40 7.80,2066.00"/>
+        <lane id="nb_flamingo_sands_3" index="3" disallow="pedestrian" speed="15.60" length="447.60" width="3.20" shape="4.60,1618.40 4.60,2066.00"/>
     </edge>
     <edge id="nb_harmon_mid" from="harmon" to="midblock" priority="3" type="boulevard" shape="3.00,1000.00 3.00,1200.00">
-        <lane id="nb_harmon_mid_0" index="0" allow="pedestrian" speed="15.60" length="188.10" width="3.00" shape="14.10,1009.90 14.10,1198.00"/>
-        <lane id="nb_harmon_mid_1" index="1" disallow="pedestrian" speed="15.60" length="188.10" width="3.20" shape="11.00,1009.90 11.00,1198.00"/>
-        <lane id="nb_harmon_mid_2" index="2" disallow="pedestrian" speed="15.60" length="188.10" width="3.20" shape="7.80,1009.90 7.80,1198.00"/>
-        <lane id="nb_harmon_mid_3" index="3" disallow="pedestrian" speed="15.60" length="188.10" width="3.20" shape="4.60,1009.90 4.60,1198.00"/>
+        <lane id="nb_harmon_mid_0" index="0" allow="pedestrian" speed="15.60" length="179.60" width="3.00" shape="14.10,1018.40 14.10,1198.00"/>
+        <lane id="nb_harmon_mid_1" index="1" disallow="pedestrian" speed="15.60" length="179.60" width="3.20" shape="11.00,1018.40 11.00,1198.00"/>
+        <lane id="nb_harmon_mid_2" index="2" disallow="pedestrian" speed="15.60" length="179.60" width="3.20" shape="7.80,1018.40 7.80,1198.00"/>
+        <lane id="nb_harmon_mid_3" index="3" disallow="pedestrian" speed="15.60" length="179.60" width="3.20" shape="4.60,1018.40 4.60,1198.00"/>
     </edge>
     <edge id="nb_harmon_pocket" from="harmon_nbp" to="harmon" priority="3" type="boulevard" shape="-0.20,920.00 -0.20,1000.00">
-        <lane id="nb_harmon_pocket_0" index="0" allow="pedestrian" speed="15.60" length="66.10" width="3.00" shape="14.10,924.00 14.10,990.10"/>
-        <lane id="nb_harmon_pocket_1" index="1" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="11.00,924.00 11.00,990.10"/>
-        <lane id="nb_harmon_pocket_2" index="2" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="7.80,924.00 7.80,990.10"/>
-        <lane id="nb_harmon_pocket_3" index="3" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="4.60,924.00 4.60,990.10"/>
-        <lane id="nb_harmon_pocket_4" index="4" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="1.40,924.00 1.40,990.10"/>
+        <lane id="nb_harmon_pocket_0" index="0" allow="pedestrian" speed="15.60" length="57.60" width="3.00" shape="14.10,924.00 14.10,981.60"/>
+        <lane id="nb_harmon_pocket_1" index="1" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="11.00,924.00 11.00,981.60"/>
+        <lane id="nb_harmon_pocket_2" index="2" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="7.80,924.00 7.80,981.60"/>
+        <lane id="nb_harmon_pocket_3" index="3" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="4.60,924.00 4.60,981.60"/>
+        <lane id="nb_harmon_pocket_4" index="4" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="1.40,924.00 1.40,981.60"/>
     </edge>
     <edge id="nb_hotelE" from="hotelE_in" to="hotelE_out" priority="3" type="boulevard" shape="3.00,620.00 3.00,780.00">
         <lane id="nb_hotelE_0" index="0" allow="pedestrian" speed="15.60" length="151.45" width="3.00" shape="14.10,624.27 14.10,775.73"/>
@@ -779,17 +779,17 @@
         <lane id="nb_mid_flamingo_3" index="3" disallow="pedestrian" speed="15.60" length="314.00" width="3.20" shape="4.60,1202.00 4.60,1516.00"/>
     </edge>
     <edge id="nb_north" from="sands" to="nb_end" priority="3" type="boulevard" shape="3.00,2150.00 3.00,2600.00">
-        <lane id="nb_north_0" index="0" allow="pedestrian" speed="15.60" length="440.10" width="3.00" shape="14.10,2159.90 14.10,2600.00"/>
-        <lane id="nb_north_1" index="1" disallow="pedestrian" speed="15.60" length="440.10" width="3.20" shape="11.00,2159.90 11.00,2600.00"/>
-        <lane id="nb_north_2" index="2" disallow="pedestrian" speed="15.60" length="440.10" width="3.20" shape="7.80,2159.90 7.80,2600.00"/>
-        <lane id="nb_north_3" index="3" disallow="pedestrian" speed="15.60" length="440.10" width="3.20" shape="4.60,2159.90 4.60,2600.00"/>
+        <lane id="nb_north_0" index="0" allow="pedestrian" speed="15.60" length="431.60" width="3.00" shape="14.10,2168.40 14.10,2600.00"/>
+        <lane id="nb_north_1" index="1" disallow="pedestrian" speed="15.60" length="431.60" width="3.20" shape="11.00,2168.40 11.00,2600.00"/>
+        <lane id="nb_north_2" index="2" disallow="pedestrian" speed="15.60" length="431.60" width="3.20" shape="7.80,2168.40 7.80,2600.00"/>
+        <lane id="nb_north_3" index="3" disallow="pedestrian" speed="15.60" length="431.60" width="3.20" shape="4.60,2168.40 4.60,2600.00"/>
     </edge>
     <edge id="nb_sands_pocket" from="sands_nbp" to="sands" priority="3" type="boulevard" shape="-0.20,2070.00 -0.20,2150.00">
-        <lane id="nb_sands_pocket_0" index="0" allow="pedestrian" speed="15.60" length="66.10" width="3.00" shape="14.10,2074.00 14.10,2140.10"/>
-        <lane id="nb_sands_pocket_1" index="1" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="11.00,2074.00 11.00,2140.10"/>
-        <lane id="nb_sands_pocket_2" index="2" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="7.80,2074.00 7.80,2140.10"/>
-        <lane id="nb_sands_pocket_3" index="3" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="4.60,2074.00 4.60,2140.10"/>
-        <lane id="nb_sands_pocket_4" index="4" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="1.40,2074.00 1.40,2140.10"/>
+        <lane id="nb_sands_pocket_0" index="0" allow="pedestrian" speed="15.60" length="57.60" width="3.00" shape="14.10,2074.00 14.10,2131.60"/>
+        <lane id="nb_sands_pocket_1" index="1" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="11.00,2074.00 11.00,2131.60"/>
+        <lane id="nb_sands_pocket_2" index="2" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="7.80,2074.00 7.80,2131.60"/>
+        <lane id="nb_sands_pocket_3" index="3" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="4.60,2074.00 4.60,2131.60"/>
+        <lane id="nb_sands_pocket_4" index="4" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="1.40,2074.00 1.40,2131.60"/>
     </edge>
     <edge id="nb_south" from="nb_start" to="tropicana_nbp" priority="3" type="boulevard" shape="3.00,0.00 3.00,370.00">
         <lane id="nb_south_0" index="0" allow="pedestrian" speed="15.60" length="366.00" width="3.00" shape="14.10,0.00 14.10,366.00"/>
@@ -798,63 +798,63 @@
         <lane id="nb_south_3" index="3" disallow="pedestrian" speed="15.60" length="366.00" width="3.20" shape="4.60,0.00 4.60,366.00"/>
     </edge>
     <edge id="nb_tropicana_hotelE" from="tropicana" to="hotelE_in" priority="3" type="boulevard" shape="3.00,450.00 3.00,620.00">
-        <lane id="nb_tropicana_hotelE_0" index="0" allow="pedestrian" speed="15.60" length="157.66" width="3.00" shape="14.10,459.90 14.10,617.56"/>
-        <lane id="nb_tropicana_hotelE_1" index="1" disallow="pedestrian" speed="15.60" length="157.66" width="3.20" shape="11.00,459.90 11.00,617.56"/>
-        <lane id="nb_tropicana_hotelE_2" index="2" disallow="pedestrian" speed="15.60" length="157.66" width="3.20" shape="7.80,459.90 7.80,617.56"/>
-        <lane id="nb_tropicana_hotelE_3" index="3" disallow="pedestrian" speed="15.60" length="157.66" width="3.20" shape="4.60,459.90 4.60,617.56"/>
+        <lane id="nb_tropicana_hotelE_0" index="0" allow="pedestrian" speed="15.60" length="149.16" width="3.00" shape="14.10,468.40 14.10,617.56"/>
+        <lane id="nb_tropicana_hotelE_1" index="1" disallow="pedestrian" speed="15.60" length="149.16" width="3.20" shape="11.00,468.40 11.00,617.56"/>
+        <lane id="nb_tropicana_hotelE_2" index="2" disallow="pedestrian" speed="15.60" length="149.16" width="3.20" shape="7.80,468.40 7.80,617.56"/>
+        <lane id="nb_tropicana_hotelE_3" index="3" disallow="pedestrian" speed="15.60" length="149.16" width="3.20" shape="4.60,468.40 4.60,617.56"/>
     </edge>
     <edge id="nb_tropicana_pocket" from="tropicana_nbp" to="tropicana" priority="3" type="boulevard" shape="-0.20,370.00 -0.20,450.00">
-        <lane id="nb_tropicana_pocket_0" index="0" allow="pedestrian" speed="15.60" length="66.10" width="3.00" shape="14.10,374.00 14.10,440.10"/>
-        <lane id="nb_tropicana_pocket_1" index="1" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="11.00,374.00 11.00,440.10"/>
-        <lane id="nb_tropicana_pocket_2" index="2" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="7.80,374.00 7.80,440.10"/>
-        <lane id="nb_tropicana_pocket_3" index="3" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="4.60,374.00 4.60,440.10"/>
-        <lane id="nb_tropicana_pocket_4" index="4" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="1.40,374.00 1.40,440.10"/>
+        <lane id="nb_tropicana_pocket_0" index="0" allow="pedestrian" speed="15.60" length="57.60" width="3.00" shape="14.10,374.00 14.10,431.60"/>
+        <lane id="nb_tropicana_pocket_1" index="1" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="11.00,374.00 11.00,431.60"/>
+        <lane id="nb_tropicana_pocket_2" index="2" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="7.80,374.00 7.80,431.60"/>
+        <lane id="nb_tropicana_pocket_3" index="3" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="4.60,374.00 4.60,431.60"/>
+        <lane id="nb_tropicana_pocket_4" index="4" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="1.40,374.00 1.40,431.60"/>
     </edge>
     <edge id="sands_east_in" from="sands_east" to="sands" priority="2" type="cross">
-        <lane id="sands_east_in_0" index="0" allow="pedestrian" speed="13.90" length="232.90" width="2.00" shape="250.00,2157.40 17.10,2157.40"/>
-        <lane id="sands_east_in_1" index="1" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="250.00,2154.80 17.10,2154.80"/>
-        <lane id="sands_east_in_2" index="2" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="250.00,2151.60 17.10,2151.60"/>
+        <lane id="sands_east_in_0" index="0" allow="pedestrian" speed="13.90" length="224.40" width="2.00" shape="250.00,2157.40 25.60,2157.40"/>
+        <lane id="sands_east_in_1" index="1" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="250.00,2154.80 25.60,2154.80"/>
+        <lane id="sands_east_in_2" index="2" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="250.00,2151.60 25.60,2151.60"/>
     </edge>
     <edge id="sands_east_out" from="sands" to="sands_east" priority="2" type="cross">
-        <lane id="sands_east_out_0" index="0" allow="pedestrian" speed="13.90" length="232.90" width="2.00" shape="17.10,2142.60 250.00,2142.60"/>
-        <lane id="sands_east_out_1" index="1" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="17.10,2145.20 250.00,2145.20"/>
-        <lane id="sands_east_out_2" index="2" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="17.10,2148.40 250.00,2148.40"/>
+        <lane id="sands_east_out_0" index="0" allow="pedestrian" speed="13.90" length="224.40" width="2.00" shape="25.60,2142.60 250.00,2142.60"/>
+        <lane id="sands_east_out_1" index="1" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="25.60,2145.20 250.00,2145.20"/>
+        <lane id="sands_east_out_2" index="2" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="25.60,2148.40 250.00,2148.40"/>
     </edge>
     <edge id="sands_west_in" from="sands_west" to="sands" priority="2" type="cross">
-        <lane id="sands_west_in_0" index="0" allow="pedestrian" speed="13.90" length="232.90" width="2.00" shape="-250.00,2142.60 -17.10,2142.60"/>
-        <lane id="sands_west_in_1" index="1" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="-250.00,2145.20 -17.10,2145.20"/>
-        <lane id="sands_west_in_2" index="2" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="-250.00,2148.40 -17.10,2148.40"/>
+        <lane id="sands_west_in_0" index="0" allow="pedestrian" speed="13.90" length="224.40" width="2.00" shape="-250.00,2142.60 -25.60,2142.60"/>
+        <lane id="sands_west_in_1" index="1" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="-250.00,2145.20 -25.60,2145.20"/>
+        <lane id="sands_west_in_2" index="2" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="-250.00,2148.40 -25.60,2148.40"/>
     </edge>
     <edge id="sands_west_out" from="sands" to="sands_west" priority="2" type="cross">
-        <lane id="sands_west_out_0" index="0" allow="pedestrian" speed="13.90" length="232.90" width="2.00" shape="-17.10,2157.40 -250.00,2157.40"/>
-        <lane id="sands_west_out_1" index="1" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="-17.10,2154.80 -250.00,2154.80"/>
-        <lane id="sands_west_out_2" index="2" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="-17.10,2151.60 -250.00,2151.60"/>
+        <lane id="sands_west_out_0" index="0" allow="pedestrian" speed="13.90" length="224.40" width="2.00" shape="-25.60,2157.40 -250.00,2157.40"/>
+        <lane id="sands_west_out_1" index="1" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="-25.60,2154.80 -250.00,2154.80"/>
+        <lane id="sands_west_out_2" index="2" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="-25.60,2151.60 -250.00,2151.60"/>
     </edge>
     <edge id="sb_flamingo_hotelW" from="flamingo" to="hotelW_in" priority="3" type="boulevard" shape="-3.00,1600.00 -3.00,1430.00">
-        <lane id="sb_flamingo_hotelW_0" index="0" allow="pedestrian" speed="15.60" length="157.66" width="3.00" shape="-14.10,1590.10 -14.10,1432.44"/>
-        <lane id="sb_flamingo_hotelW_1" index="1" disallow="pedestrian" speed="15.60" length="157.66" width="3.20" shape="-11.00,1590.10 -11.00,1432.44"/>
-        <lane id="sb_flamingo_hotelW_2" index="2" disallow="pedestrian" speed="15.60" length="157.66" width="3.20" shape="-7.80,1590.10 -7.80,1432.44"/>
-        <lane id="sb_flamingo_hotelW_3" index="3" disallow="pedestrian" speed="15.60" length="157.66" width="3.20" shape="-4.60,1590.10 -4.60,1432.44"/>
+        <lane id="sb_flamingo_hotelW_0" index="0" allow="pedestrian" speed="15.60" length="149.16" width="3.00" shape="-14.10,1581.60 -14.10,1432.44"/>
+        <lane id="sb_flamingo_hotelW_1" index="1" disallow="pedestrian" speed="15.60" length="149.16" width="3.20" shape="-11.00,1581.60 -11.00,1432.44"/>
+        <lane id="sb_flamingo_hotelW_2" index="2" disallow="pedestrian" speed="15.60" length="149.16" width="3.20" shape="-7.80,1581.60 -7.80,1432.44"/>
+        <lane id="sb_flamingo_hotelW_3" index="3" disallow="pedestrian" speed="15.60" length="149.16" width="3.20" shape="-4.60,1581.60 -4.60,1432.44"/>
     </edge>
     <edge id="sb_flamingo_pocket" from="flamingo_sbp" to="flamingo" priority="3" type="boulevard" shape="0.20,1680.00 0.20,1600.00">
-        <lane id="sb_flamingo_pocket_0" index="0" allow="pedestrian" speed="15.60" length="66.10" width="3.00" shape="-14.10,1676.00 -14.10,1609.90"/>
-        <lane id="sb_flamingo_pocket_1" index="1" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="-11.00,1676.00 -11.00,1609.90"/>
-        <lane id="sb_flamingo_pocket_2" index="2" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="-7.80,1676.00 -7.80,1609.90"/>
-        <lane id="sb_flamingo_pocket_3" index="3" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="-4.60,1676.00 -4.60,1609.90"/>
-        <lane id="sb_flamingo_pocket_4" index="4" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="-1.40,1676.00 -1.40,1609.90"/>
+        <lane id="sb_flamingo_pocket_0" index="0" allow="pedestrian" speed="15.60" length="57.60" width="3.00" shape="-14.10,1676.00 -14.10,1618.40"/>
+        <lane id="sb_flamingo_pocket_1" index="1" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="-11.00,1676.00 -11.00,1618.40"/>
+        <lane id="sb_flamingo_pocket_2" index="2" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="-7.80,1676.00 -7.80,1618.40"/>
+        <lane id="sb_flamingo_pocket_3" index="3" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="-4.60,1676.00 -4.60,1618.40"/>
+        <lane id="sb_flamingo_pocket_4" index="4" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="-1.40,1676.00 -1.40,1618.40"/>
     </edge>
     <edge id="sb_harmon_pocket" from="harmon_sbp" to="harmon" priority="3" type="boulevard" shape="0.20,1080.00 0.20,1000.00">
-        <lane id="sb_harmon_pocket_0" index="0" allow="pedestrian" speed="15.60" length="66.10" width="3.00" shape="-14.10,1076.00 -14.10,1009.90"/>
-        <lane id="sb_harmon_pocket_1" index="1" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="-11.00,1076.00 -11.00,1009.90"/>
-        <lane id="sb_harmon_pocket_2" index="2" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="-7.80,1076.00 -7.80,1009.90"/>
-        <lane id="sb_harmon_pocket_3" index="3" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="-4.60,1076.00 -4.60,1009.90"/>
-        <lane id="sb_harmon_pocket_4" index="4" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="-1.40,1076.00 -1.40,1009.90"/>
+        <lane id="sb_harmon_pocket_0" index="0" allow="pedestrian" speed="15.60" length="57.60" width="3.00" shape="-14.10,1076.00 -14.10,1018.40"/>
+        <lane id="sb_harmon_pocket_1" index="1" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="-11.00,1076.00 -11.00,1018.40"/>
+        <lane id="sb_harmon_pocket_2" index="2" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="-7.80,1076.00 -7.80,1018.40"/>
+        <lane id="sb_harmon_pocket_3" index="3" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="-4.60,1076.00 -4.60,1018.40"/>
+        <lane id="sb_harmon_pocket_4" index="4" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="-1.40,1076.00 -1.40,1018.40"/>
     </edge>
     <edge id="sb_harmon_tropicana" from="harmon" to="tropicana_sbp" priority="3" type="boulevard" shape="-3.00,1000.00 -3.00,530.00">
-        <lane id="sb_harmon_tropicana_0" index="0" allow="pedestrian" speed="15.60" length="456.10" width="3.00" shape="-14.10,990.10 -14.10,534.00"/>
-        <lane id="sb_harmon_tropicana_1" index="1" disallow="pedestrian" speed="15.60" length="456.10" width="3.20" shape="-11.00,990.10 -11.00,534.00"/>
-        <lane id="sb_harmon_tropicana_2" index="2" disallow="pedestrian" speed="15.60" length="456.10" width="3.20" shape="-7.80,990.10 -7.80,534.00"/>
-        <lane id="sb_harmon_tropicana_3" index="3" disallow="pedestrian" speed="15.60" length="456.10" width="3.20" shape="-4.60,990.10 -4.60,534.00"/>
+        <lane id="sb_harmon_tropicana_0" index="0" allow="pedestrian" speed="15.60" length="447.60" width="3.00" shape="-14.10,981.60 -14.10,534.00"/>
+        <lane id="sb_harmon_tropicana_1" index="1" disallow="pedestrian" speed="15.60" length="447.60" width="3.20" shape="-11.00,981.60 -11.00,534.00"/>
+        <lane id="sb_harmon_tropicana_2" index="2" disallow="pedestrian" speed="15.60" length="447.60" width="3.20" shape="-7.80,981.60 -7.80,534.00"/>
+        <lane id="sb_harmon_tropicana_3" index="3" disallow="pedestrian" speed="15.60" length="447.60" width="3.20" shape="-4.60,981.60 -4.60,534.00"/>
     </edge>
     <edge id="sb_hotelW" from="hotelW_in" to="hotelW_out" priority="3" type="boulevard" shape="-3.00,1430.00 -3.00,1270.00">
         <lane id="sb_hotelW_0" index="0" allow="pedestrian" speed="15.60" length="151.45" width="3.00" shape="-14.10,1425.73 -14.10,1274.27"/>
@@ -881,50 +881,50 @@
         <lane id="sb_north_3" index="3" disallow="pedestrian" speed="15.60" length="366.00" width="3.20" shape="-4.60,2600.00 -4.60,2234.00"/>
     </edge>
     <edge id="sb_sands_flamingo" from="sands" to="flamingo_sbp" priority="3" type="boulevard" shape="-3.00,2150.00 -3.00,1680.00">
-        <lane id="sb_sands_flamingo_0" index="0" allow="pedestrian" speed="15.60" length="456.10" width="3.00" shape="-14.10,2140.10 -14.10,1684.00"/>
-        <lane id="sb_sands_flamingo_1" index="1" disallow="pedestrian" speed="15.60" length="456.10" width="3.20" shape="-11.00,2140.10 -11.00,1684.00"/>
-        <lane id="sb_sands_flamingo_2" index="2" disallow="pedestrian" speed="15.60" length="456.10" width="3.20" shape="-7.80,2140.10 -7.80,1684.00"/>
-        <lane id="sb_sands_flamingo_3" index="3" disallow="pedestrian" speed="15.60" length="456.10" width="3.20" shape="-4.60,2140.10 -4.60,1684.00"/>
+        <lane id="sb_sands_flamingo_0" index="0" allow="pedestrian" speed="15.60" length="447.60" width="3.00" shape="-14.10,2131.60 -14.10,1684.00"/>
+        <lane id="sb_sands_flamingo_1" index="1" disallow="pedestrian" speed="15.60" length="447.60" width="3.20" shape="-11.00,2131.60 -11.00,1684.00"/>
+        <lane id="sb_sands_flamingo_2" index="2" disallow="pedestrian" speed="15.60" length="447.60" width="3.20" shape="-7.80,2131.60 -7.80,1684.00"/>
+        <lane id="sb_sands_flamingo_3" index="3" disallow="pedestrian" speed="15.60" length="447.60" width="3.20" shape="-4.60,2131.60 -4.60,1684.00"/>
     </edge>
     <edge id="sb_sands_pocket" from="sands_sbp" to="sands" priority="3" type="boulevard" shape="0.20,2230.00 0.20,2150.00">
-        <lane id="sb_sands_pocket_0" index="0" allow="pedestrian" speed="15.60" length="66.10" width="3.00" shape="-14.10,2226.00 -14.10,2159.90"/>
-        <lane id="sb_sands_pocket_1" index="1" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="-11.00,2226.00 -11.00,2159.90"/>
-        <lane id="sb_sands_pocket_2" index="2" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="-7.80,2226.00 -7.80,2159.90"/>
-        <lane id="sb_sands_pocket_3" index="3" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="-4.60,2226.00 -4.60,2159.90"/>
-        <lane id="sb_sands_pocket_4" index="4" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="-1.40,2226.00 -1.40,2159.90"/>
+        <lane id="sb_sands_pocket_0" index="0" allow="pedestrian" speed="15.60" length="57.60" width="3.00" shape="-14.10,2226.00 -14.10,2168.40"/>
+        <lane id="sb_sands_pocket_1" index="1" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="-11.00,2226.00 -11.00,2168.40"/>
+        <lane id="sb_sands_pocket_2" index="2" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="-7.80,2226.00 -7.80,2168.40"/>
+        <lane id="sb_sands_pocket_3" index="3" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="-4.60,2226.00 -4.60,2168.40"/>
+        <lane id="sb_sands_pocket_4" index="4" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="-1.40,2226.00 -1.40,2168.40"/>
     </edge>
     <edge id="sb_south" from="tropicana" to="sb_end" priority="3" type="boulevard" shape="-3.00,450.00 -3.00,0.00">
-        <lane id="sb_south_0" index="0" allow="pedestrian" speed="15.60" length="440.10" width="3.00" shape="-14.10,440.10 -14.10,0.00"/>
-        <lane id="sb_south_1" index="1" disallow="pedestrian" speed="15.60" length="440.10" width="3.20" shape="-11.00,440.10 -11.00,0.00"/>
-        <lane id="sb_south_2" index="2" disallow="pedestrian" speed="15.60" length="440.10" width="3.20" shape="-7.80,440.10 -7.80,0.00"/>
-        <lane id="sb_south_3" index="3" disallow="pedestrian" speed="15.60" length="440.10" width="3.20" shape="-4.60,440.10 -4.60,0.00"/>
+        <lane id="sb_south_0" index="0" allow="pedestrian" speed="15.60" length="431.60" width="3.00" shape="-14.10,431.60 -14.10,0.00"/>
+        <lane id="sb_south_1" index="1" disallow="pedestrian" speed="15.60" length="431.60" width="3.20" shape="-11.00,431.60 -11.00,0.00"/>
+        <lane id="sb_south_2" index="2" disallow="pedestrian" speed="15.60" length="431.60" width="3.20" shape="-7.80,431.60 -7.80,0.00"/>
+        <lane id="sb_south_3" index="3" disallow="pedestrian" speed="15.60" length="431.60" width="3.20" shape="-4.60,431.60 -4.60,0.00"/>
     </edge>
     <edge id="sb_tropicana_pocket" from="tropicana_sbp" to="tropicana" priority="3" type="boulevard" shape="0.20,530.00 0.20,450.00">
-        <lane id="sb_tropicana_pocket_0" index="0" allow="pedestrian" speed="15.60" length="66.10" width="3.00" shape="-14.10,526.00 -14.10,459.90"/>
-        <lane id="sb_tropicana_pocket_1" index="1" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="-11.00,526.00 -11.00,459.90"/>
-        <lane id="sb_tropicana_pocket_2" index="2" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="-7.80,526.00 -7.80,459.90"/>
-        <lane id="sb_tropicana_pocket_3" index="3" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="-4.60,526.00 -4.60,459.90"/>
-        <lane id="sb_tropicana_pocket_4" index="4" disallow="pedestrian" speed="15.60" length="66.10" width="3.20" shape="-1.40,526.00 -1.40,459.90"/>
+        <lane id="sb_tropicana_pocket_0" index="0" allow="pedestrian" speed="15.60" length="57.60" width="3.00" shape="-14.10,526.00 -14.10,468.40"/>
+        <lane id="sb_tropicana_pocket_1" index="1" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="-11.00,526.00 -11.00,468.40"/>
+        <lane id="sb_tropicana_pocket_2" index="2" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="-7.80,526.00 -7.80,468.40"/>
+        <lane id="sb_tropicana_pocket_3" index="3" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="-4.60,526.00 -4.60,468.40"/>
+        <lane id="sb_tropicana_pocket_4" index="4" disallow="pedestrian" speed="15.60" length="57.60" width="3.20" shape="-1.40,526.00 -1.40,468.40"/>
     </edge>
     <edge id="tropicana_east_in" from="tropicana_east" to="tropicana" priority="2" type="cross">
-        <lane id="tropicana_east_in_0" index="0" allow="pedestrian" speed="13.90" length="232.90" width="2.00" shape="250.00,457.40 17.10,457.40"/>
-        <lane id="tropicana_east_in_1" index="1" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="250.00,454.80 17.10,454.80"/>
-        <lane id="tropicana_east_in_2" index="2" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="250.00,451.60 17.10,451.60"/>
+        <lane id="tropicana_east_in_0" index="0" allow="pedestrian" speed="13.90" length="224.40" width="2.00" shape="250.00,457.40 25.60,457.40"/>
+        <lane id="tropicana_east_in_1" index="1" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="250.00,454.80 25.60,454.80"/>
+        <lane id="tropicana_east_in_2" index="2" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="250.00,451.60 25.60,451.60"/>
     </edge>
     <edge id="tropicana_east_out" from="tropicana" to="tropicana_east" priority="2" type="cross">
-        <lane id="tropicana_east_out_0" index="0" allow="pedestrian" speed="13.90" length="232.90" width="2.00" shape="17.10,442.60 250.00,442.60"/>
-        <lane id="tropicana_east_out_1" index="1" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="17.10,445.20 250.00,445.20"/>
-        <lane id="tropicana_east_out_2" index="2" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="17.10,448.40 250.00,448.40"/>
+        <lane id="tropicana_east_out_0" index="0" allow="pedestrian" speed="13.90" length="224.40" width="2.00" shape="25.60,442.60 250.00,442.60"/>
+        <lane id="tropicana_east_out_1" index="1" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="25.60,445.20 250.00,445.20"/>
+        <lane id="tropicana_east_out_2" index="2" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="25.60,448.40 250.00,448.40"/>
     </edge>
     <edge id="tropicana_west_in" from="tropicana_west" to="tropicana" priority="2" type="cross">
-        <lane id="tropicana_west_in_0" index="0" allow="pedestrian" speed="13.90" length="232.90" width="2.00" shape="-250.00,442.60 -17.10,442.60"/>
-        <lane id="tropicana_west_in_1" index="1" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="-250.00,445.20 -17.10,445.20"/>
-        <lane id="tropicana_west_in_2" index="2" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="-250.00,448.40 -17.10,448.40"/>
+        <lane id="tropicana_west_in_0" index="0" allow="pedestrian" speed="13.90" length="224.40" width="2.00" shape="-250.00,442.60 -25.60,442.60"/>
+        <lane id="tropicana_west_in_1" index="1" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="-250.00,445.20 -25.60,445.20"/>
+        <lane id="tropicana_west_in_2" index="2" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="-250.00,448.40 -25.60,448.40"/>
     </edge>
     <edge id="tropicana_west_out" from="tropicana" to="tropicana_west" priority="2" type="cross">
-        <lane id="tropicana_west_out_0" index="0" allow="pedestrian" speed="13.90" length="232.90" width="2.00" shape="-17.10,457.40 -250.00,457.40"/>
-        <lane id="tropicana_west_out_1" index="1" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="-17.10,454.80 -250.00,454.80"/>
-        <lane id="tropicana_west_out_2" index="2" disallow="pedestrian" speed="13.90" length="232.90" width="3.20" shape="-17.10,451.60 -250.00,451.60"/>
+        <lane id="tropicana_west_out_0" index="0" allow="pedestrian" speed="13.90" length="224.40" width="2.00" shape="-25.60,457.40 -250.00,457.40"/>
+        <lane id="tropicana_west_out_1" index="1" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="-25.60,454.80 -250.00,454.80"/>
+        <lane id="tropicana_west_out_2" index="2" disallow="pedestrian" speed="13.90" length="224.40" width="3.20" shape="-25.60,451.60 -250.00,451.60"/>
     </edge>
     <edge id="uturn_north" from="nb_end" to="sb_start" priority="1" type="turnaround" spreadType="center" shape="4.60,2600.00 4.67,2601.32 4.89,2602.62 5.25,2603.88 5.74,2605.11 6.37,2606.27 7.11,2607.35 7.76,2608.30 8.27,2609.32 8.66,2610.40 8.90,2611.52 9.00,2612.66 8.95,2613.81 8.76,2614.94 8.42,2616.03 7.95,2617.08 7.35,2618.06 6.63,2618.95 5.80,2619.74 4.88,2620.42 3.88,2620.98 2.82,2621.41 1.71,2621.70 0.57,2621.84 -0.57,2621.84 -1.71,2621.70 -2.82,2621.41 -3.88,2620.98 -4.88,2620.42 -5.80,2619.74 -6.63,2618.95 -7.35,2618.06 -7.95,2617.08 -8.42,2616.03 -8.76,2614.94 -8.95,2613.81 -9.00,2612.66 -8.90,2611.52 -8.66,2610.40 -8.27,2609.32 -7.76,2608.30 -7.11,2607.35 -6.37,2606.27 -5.74,2605.11 -5.25,2603.88 -4.89,2602.62 -4.67,2601.32 -4.60,2600.00">
         <lane id="uturn_north_0" index="0" disallow="pedestrian" speed="5.60" length="47.76" width="3.20" shape="5.30,2604.00 5.74,2605.11 6.37,2606.27 7.11,2607.35 7.76,2608.30 8.27,2609.32 8.66,2610.40 8.90,2611.52 9.00,2612.66 8.95,2613.81 8.76,2614.94 8.42,2616.03 7.95,2617.08 7.35,2618.06 6.63,2618.95 5.80,2619.74 4.88,2620.42 3.88,2620.98 2.82,2621.41 1.71,2621.70 0.57,2621.84 -0.57,2621.84 -1.71,2621.70 -2.82,2621.41 -3.88,2620.98 -4.88,2620.42 -5.80,2619.74 -6.63,2618.95 -7.35,2618.06 -7.95,2617.08 -8.42,2616.03 -8.76,2614.94 -8.95,2613.81 -9.00,2612.66 -8.90,2611.52 -8.66,2610.40 -8.27,2609.32 -7.76,2608.30 -7.11,2607.35 -6.37,2606.27 -5.74,2605.11 -5.30,2604.00"/>
@@ -982,7 +982,7 @@
         <phase duration="2"  state="rrrrrrrrrrrrrrrrrrrrrrrr"/>
     </tlLogic>
 
-    <junction id="flamingo" type="traffic_light" x="0.00" y="1600.00" incLanes="sb_flamingo_pocket_0 sb_flamingo_pocket_1 sb_flamingo_pocket_2 sb_flamingo_pocket_3 sb_flamingo_pocket_4 flamingo_east_in_0 flamingo_east_in_1 flamingo_east_in_2 nb_flamingo_pocket_0 nb_flamingo_pocket_1 nb_flamingo_pocket_2 nb_flamingo_pocket_3 nb_flamingo_pocket_4 flamingo_west_in_0 flamingo_west_in_1 flamingo_west_in_2 :flamingo_w4_0 :flamingo_w1_0 :flamingo_w2_0 :flamingo_w5_0 :flamingo_w3_0 :flamingo_w0_0" intLanes=":flamingo_18_0 :flamingo_1_0 :flamingo_1_1 :flamingo_1_2 :flamingo_19_0 :flamingo_20_0 :flamingo_6_0 :flamingo_6_1 :flamingo_21_0 :flamingo_22_0 :flamingo_10_0 :flamingo_10_1 :flamingo_10_2 :flamingo_23_0 :flamingo_24_0 :flamingo_15_0 :flamingo_15_1 :flamingo_25_0 :flamingo_c0_0 :flamingo_c1_0 :flamingo_c2_0 :flamingo_c3_0 :flamingo_c4_0 :flamingo_c5_0" shape="-15.60,1609.90 15.60,1609.90 15.77,1609.07 15.97,1608.78 16.27,1608.57 16.64,1608.44 17.10,1608.40 17.10,1591.60 16.27,1591.43 15.97,1591.22 15.77,1590.93 15.64,1590.56 15.60,1590.10 -15.60,1590.10 -15.77,1590.93 -15.97,1591.22 -16.27,1591.43 -16.64,1591.56 -17.10,1591.60 -17.10,1608.40 -16.27,1608.57 -15.97,1608.78 -15.77,1609.07 -15.64,1609.44">
+    <junction id="flamingo" type="traffic_light" x="0.00" y="1600.00" incLanes="sb_flamingo_pocket_0 sb_flamingo_pocket_1 sb_flamingo_pocket_2 sb_flamingo_pocket_3 sb_flamingo_pocket_4 flamingo_east_in_0 flamingo_east_in_1 flamingo_east_in_2 nb_flamingo_pocket_0 nb_flamingo_pocket_1 nb_flamingo_pocket_2 nb_flamingo_pocket_3 nb_flamingo_pocket_4 flamingo_west_in_0 flamingo_west_in_1 flamingo_west_in_2 :flamingo_w4_0 :flamingo_w1_0 :flamingo_w2_0 :flamingo_w5_0 :flamingo_w3_0 :flamingo_w0_0" intLanes=":flamingo_18_0 :flamingo_1_0 :flamingo_1_1 :flamingo_1_2 :flamingo_19_0 :flamingo_20_0 :flamingo_6_0 :flamingo_6_1 :flamingo_21_0 :flamingo_22_0 :flamingo_10_0 :flamingo_10_1 :flamingo_10_2 :flamingo_23_0 :flamingo_24_0 :flamingo_15_0 :flamingo_15_1 :flamingo_25_0 :flamingo_c0_0 :flamingo_c1_0 :flamingo_c2_0 :flamingo_c3_0 :flamingo_c4_0 :flamingo_c5_0" shape="-15.60,1618.40 15.60,1618.40 15.88,1615.34 16.71,1612.84 18.10,1610.90 20.04,1609.51 22.54,1608.68 25.60,1608.40 25.60,1591.60 22.54,1591.32 20.04,1590.49 18.10,1589.10 16.71,1587.16 15.88,1584.66 15.60,1581.60 -15.60,1581.60 -15.88,1584.66 -16.71,1587.16 -18.10,1589.10 -20.04,1590.49 -22.54,1591.32 -25.60,1591.60 -25.60,1608.40 -22.54,1608.68 -20.04,1609.51 -18.10,1610.90 -16.71,1612.84 -15.88,1615.34" radius="10.00">
         <request index="0"  response="100001000000000000000000" foes="100001000000000011000000" cont="1"/>
         <request index="1"  response="010001100100000000000000" foes="010001111110000111000000" cont="0"/>
         <request index="2"  response="010001100000000000000000" foes="010001111110000111000000" cont="0"/>
@@ -1022,7 +1022,7 @@
         <request index="3" response="0000" foes="0000" cont="0"/>
     </junction>
     <junction id="flamingo_west" type="dead_end" x="-250.00" y="1600.00" incLanes="flamingo_west_out_0 flamingo_west_out_1 flamingo_west_out_2" intLanes="" shape="-250.00,1600.00 -250.00,1608.40 -250.00,1600.00"/>
-    <junction id="harmon" type="traffic_light" x="0.00" y="1000.00" incLanes="sb_harmon_pocket_0 sb_harmon_pocket_1 sb_harmon_pocket_2 sb_harmon_pocket_3 sb_harmon_pocket_4 harmon_east_in_0 harmon_east_in_1 harmon_east_in_2 nb_harmon_pocket_0 nb_harmon_pocket_1 nb_harmon_pocket_2 nb_harmon_pocket_3 nb_harmon_pocket_4 harmon_west_in_0 harmon_west_in_1 harmon_west_in_2 :harmon_w4_0 :harmon_w1_0 :harmon_w2_0 :harmon_w5_0 :harmon_w3_0 :harmon_w0_0" intLanes=":harmon_18_0 :harmon_1_0 :harmon_1_1 :harmon_1_2 :harmon_19_0 :harmon_20_0 :harmon_6_0 :harmon_6_1 :harmon_21_0 :harmon_22_0 :harmon_10_0 :harmon_10_1 :harmon_10_2 :harmon_23_0 :harmon_24_0 :harmon_15_0 :harmon_15_1 :harmon_25_0 :harmon_c0_0 :harmon_c1_0 :harmon_c2_0 :harmon_c3_0 :harmon_c4_0 :harmon_c5_0" shape="-15.60,1009.90 15.60,1009.90 15.77,1009.07 15.97,1008.77 16.27,1008.57 16.64,1008.44 17.10,1008.40 17.10,991.60 16.27,991.43 15.97,991.23 15.77,990.93 15.64,990.56 15.60,990.10 -15.60,990.10 -15.77,990.93 -15.97,991.23 -16.27,991.43 -16.64,991.56 -17.10,991.60 -17.10,1008.40 -16.27,1008.57 -15.97,1008.77 -15.77,1009.07 -15.64,1009.44">
+    <junction id="harmon" type="traffic_light" x="0.00" y="1000.00" incLanes="sb_harmon_pocket_0 sb_harmon_pocket_1 sb_harmon_pocket_2 sb_harmon_pocket_3 sb_harmon_pocket_4 harmon_east_in_0 harmon_east_in_1 harmon_east_in_2 nb_harmon_pocket_0 nb_harmon_pocket_1 nb_harmon_pocket_2 nb_harmon_pocket_3 nb_harmon_pocket_4 harmon_west_in_0 harmon_west_in_1 harmon_west_in_2 :harmon_w4_0 :harmon_w1_0 :harmon_w2_0 :harmon_w5_0 :harmon_w3_0 :harmon_w0_0" intLanes=":harmon_18_0 :harmon_1_0 :harmon_1_1 :harmon_1_2 :harmon_19_0 :harmon_20_0 :harmon_6_0 :harmon_6_1 :harmon_21_0 :harmon_22_0 :harmon_10_0 :harmon_10_1 :harmon_10_2 :harmon_23_0 :harmon_24_0 :harmon_15_0 :harmon_15_1 :harmon_25_0 :harmon_c0_0 :harmon_c1_0 :harmon_c2_0 :harmon_c3_0 :harmon_c4_0 :harmon_c5_0" shape="-15.60,1018.40 15.60,1018.40 15.88,1015.34 16.71,1012.84 18.10,1010.90 20.04,1009.51 22.54,1008.68 25.60,1008.40 25.60,991.60 22.54,991.32 20.04,990.49 18.10,989.10 16.71,987.16 15.88,984.66 15.60,981.60 -15.60,981.60 -15.88,984.66 -16.71,987.16 -18.10,989.10 -20.04,990.49 -22.54,991.32 -25.60,991.60 -25.60,1008.40 -22.54,1008.68 -20.04,1009.51 -18.10,1010.90 -16.71,1012.84 -15.88,1015.34" radius="10.00">
         <request index="0"  response="100001000000000000000000" foes="100001000000000011000000" cont="1"/>
         <request index="1"  response="010001100100000000000000" foes="010001111110000111000000" cont="0"/>
         <request index="2"  response="010001100000000000000000" foes="010001111110000111000000" cont="0"/>
@@ -1118,7 +1118,7 @@
     <junction id="nb_start" type="priority" x="7.80" y="0.00" incLanes="uturn_south_0" intLanes=":nb_start_0_0" shape="3.00,0.00 15.60,0.00 7.80,-4.00 3.50,-4.00" customShape="1">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="sands" type="traffic_light" x="0.00" y="2150.00" incLanes="sb_sands_pocket_0 sb_sands_pocket_1 sb_sands_pocket_2 sb_sands_pocket_3 sb_sands_pocket_4 sands_east_in_0 sands_east_in_1 sands_east_in_2 nb_sands_pocket_0 nb_sands_pocket_1 nb_sands_pocket_2 nb_sands_pocket_3 nb_sands_pocket_4 sands_west_in_0 sands_west_in_1 sands_west_in_2 :sands_w4_0 :sands_w1_0 :sands_w2_0 :sands_w5_0 :sands_w3_0 :sands_w0_0" intLanes=":sands_18_0 :sands_1_0 :sands_1_1 :sands_1_2 :sands_19_0 :sands_20_0 :sands_6_0 :sands_6_1 :sands_21_0 :sands_22_0 :sands_10_0 :sands_10_1 :sands_10_2 :sands_23_0 :sands_24_0 :sands_15_0 :sands_15_1 :sands_25_0 :sands_c0_0 :sands_c1_0 :sands_c2_0 :sands_c3_0 :sands_c4_0 :sands_c5_0" shape="-15.60,2159.90 15.60,2159.90 15.77,2159.07 15.97,2158.78 16.27,2158.57 16.64,2158.44 17.10,2158.40 17.10,2141.60 16.27,2141.43 15.97,2141.22 15.77,2140.93 15.64,2140.56 15.60,2140.10 -15.60,2140.10 -15.77,2140.93 -15.97,2141.22 -16.27,2141.43 -16.64,2141.56 -17.10,2141.60 -17.10,2158.40 -16.27,2158.57 -15.97,2158.78 -15.77,2159.07 -15.64,2159.44">
+    <junction id="sands" type="traffic_light" x="0.00" y="2150.00" incLanes="sb_sands_pocket_0 sb_sands_pocket_1 sb_sands_pocket_2 sb_sands_pocket_3 sb_sands_pocket_4 sands_east_in_0 sands_east_in_1 sands_east_in_2 nb_sands_pocket_0 nb_sands_pocket_1 nb_sands_pocket_2 nb_sands_pocket_3 nb_sands_pocket_4 sands_west_in_0 sands_west_in_1 sands_west_in_2 :sands_w4_0 :sands_w1_0 :sands_w2_0 :sands_w5_0 :sands_w3_0 :sands_w0_0" intLanes=":sands_18_0 :sands_1_0 :sands_1_1 :sands_1_2 :sands_19_0 :sands_20_0 :sands_6_0 :sands_6_1 :sands_21_0 :sands_22_0 :sands_10_0 :sands_10_1 :sands_10_2 :sands_23_0 :sands_24_0 :sands_15_0 :sands_15_1 :sands_25_0 :sands_c0_0 :sands_c1_0 :sands_c2_0 :sands_c3_0 :sands_c4_0 :sands_c5_0" shape="-15.60,2168.40 15.60,2168.40 15.88,2165.34 16.71,2162.84 18.10,2160.90 20.04,2159.51 22.54,2158.68 25.60,2158.40 25.60,2141.60 22.54,2141.32 20.04,2140.49 18.10,2139.10 16.71,2137.16 15.88,2134.66 15.60,2131.60 -15.60,2131.60 -15.88,2134.66 -16.71,2137.16 -18.10,2139.10 -20.04,2140.49 -22.54,2141.32 -25.60,2141.60 -25.60,2158.40 -22.54,2158.68 -20.04,2159.51 -18.10,2160.90 -16.71,2162.84 -15.88,2165.34" radius="10.00">
         <request index="0"  response="100001000000000000000000" foes="100001000000000011000000" cont="1"/>
         <request index="1"  response="010001100100000000000000" foes="010001111110000111000000" cont="0"/>
         <request index="2"  response="010001100000000000000000" foes="010001111110000111000000" cont="0"/>
@@ -1164,7 +1164,7 @@
     <junction id="sb_start" type="priority" x="-7.80" y="2600.00" incLanes="uturn_north_0" intLanes=":sb_start_0_0" shape="-3.00,2600.00 -15.60,2600.00 -7.80,2604.00 -3.50,2604.00" customShape="1">
         <request index="0" response="0" foes="0" cont="0"/>
     </junction>
-    <junction id="tropicana" type="traffic_light" x="0.00" y="450.00" incLanes="sb_tropicana_pocket_0 sb_tropicana_pocket_1 sb_tropicana_pocket_2 sb_tropicana_pocket_3 sb_tropicana_pocket_4 tropicana_east_in_0 tropicana_east_in_1 tropicana_east_in_2 nb_tropicana_pocket_0 nb_tropicana_pocket_1 nb_tropicana_pocket_2 nb_tropicana_pocket_3 nb_tropicana_pocket_4 tropicana_west_in_0 tropicana_west_in_1 tropicana_west_in_2 :tropicana_w4_0 :tropicana_w1_0 :tropicana_w2_0 :tropicana_w5_0 :tropicana_w3_0 :tropicana_w0_0" intLanes=":tropicana_18_0 :tropicana_1_0 :tropicana_1_1 :tropicana_1_2 :tropicana_19_0 :tropicana_20_0 :tropicana_6_0 :tropicana_6_1 :tropicana_21_0 :tropicana_22_0 :tropicana_10_0 :tropicana_10_1 :tropicana_10_2 :tropicana_23_0 :tropicana_24_0 :tropicana_15_0 :tropicana_15_1 :tropicana_25_0 :tropicana_c0_0 :tropicana_c1_0 :tropicana_c2_0 :tropicana_c3_0 :tropicana_c4_0 :tropicana_c5_0" shape="-15.60,459.90 15.60,459.90 15.77,459.07 15.97,458.77 16.27,458.57 16.64,458.44 17.10,458.40 17.10,441.60 16.27,441.43 15.97,441.23 15.77,440.93 15.64,440.56 15.60,440.10 -15.60,440.10 -15.77,440.93 -15.97,441.23 -16.27,441.43 -16.64,441.56 -17.10,441.60 -17.10,458.40 -16.27,458.57 -15.97,458.77 -15.77,459.07 -15.64,459.44">
+    <junction id="tropicana" type="traffic_light" x="0.00" y="450.00" incLanes="sb_tropicana_pocket_0 sb_tropicana_pocket_1 sb_tropicana_pocket_2 sb_tropicana_pocket_3 sb_tropicana_pocket_4 tropicana_east_in_0 tropicana_east_in_1 tropicana_east_in_2 nb_tropicana_pocket_0 nb_tropicana_pocket_1 nb_tropicana_pocket_2 nb_tropicana_pocket_3 nb_tropicana_pocket_4 tropicana_west_in_0 tropicana_west_in_1 tropicana_west_in_2 :tropicana_w4_0 :tropicana_w1_0 :tropicana_w2_0 :tropicana_w5_0 :tropicana_w3_0 :tropicana_w0_0" intLanes=":tropicana_18_0 :tropicana_1_0 :tropicana_1_1 :tropicana_1_2 :tropicana_19_0 :tropicana_20_0 :tropicana_6_0 :tropicana_6_1 :tropicana_21_0 :tropicana_22_0 :tropicana_10_0 :tropicana_10_1 :tropicana_10_2 :tropicana_23_0 :tropicana_24_0 :tropicana_15_0 :tropicana_15_1 :tropicana_25_0 :tropicana_c0_0 :tropicana_c1_0 :tropicana_c2_0 :tropicana_c3_0 :tropicana_c4_0 :tropicana_c5_0" shape="-15.60,468.40 15.60,468.40 15.88,465.34 16.71,462.84 18.10,460.90 20.04,459.51 22.54,458.68 25.60,458.40 25.60,441.60 22.54,441.32 20.04,440.49 18.10,439.10 16.71,437.16 15.88,434.66 15.60,431.60 -15.60,431.60 -15.88,434.66 -16.71,437.16 -18.10,439.10 -20.04,440.49 -22.54,441.32 -25.60,441.60 -25.60,458.40 -22.54,458.68 -20.04,459.51 -18.10,460.90 -16.71,462.84 -15.88,465.34" radius="10.00">
         <request index="0"  response="100001000000000000000000" foes="100001000000000011000000" cont="1"/>
         <request index="1"  response="010001100100000000000000" foes="010001111110000111000000" cont="0"/>
         <request index="2"  response="010001100000000000000000" foes="010001111110000111000000" cont="0"/>
@@ -1205,40 +1205,40 @@
     </junction>
     <junction id="tropicana_west" type="dead_end" x="-250.00" y="450.00" incLanes="tropicana_west_out_0 tropicana_west_out_1 tropicana_west_out_2" intLanes="" shape="-250.00,450.00 -250.00,458.40 -250.00,450.00"/>
 
-    <junction id=":flamingo_18_0" type="internal" x="-13.10" y="1605.79" incLanes=":flamingo_0_0" intLanes=":flamingo_6_0 :flamingo_6_1 :flamingo_13_0 :flamingo_c0_0 :flamingo_c5_0"/>
-    <junction id=":flamingo_19_0" type="internal" x="2.01" y="1602.54" incLanes=":flamingo_4_0 nb_flamingo_pocket_1 nb_flamingo_pocket_2 nb_flamingo_pocket_3" intLanes=":flamingo_6_0 :flamingo_6_1 :flamingo_8_0 :flamingo_9_0 :flamingo_10_0 :flamingo_10_1 :flamingo_10_2 :flamingo_15_0 :flamingo_15_1 :flamingo_17_0 :flamingo_c0_0 :flamingo_c2_0"/>
-    <junction id=":flamingo_20_0" type="internal" x="12.87" y="1605.90" incLanes=":flamingo_5_0" intLanes=":flamingo_10_0 :flamingo_10_1 :flamingo_10_2 :flamingo_17_0 :flamingo_c1_0 :flamingo_c2_0"/>
-    <junction id=":flamingo_21_0" type="internal" x="7.82" y="1600.90" incLanes=":flamingo_8_0 flamingo_west_in_1 flamingo_west_in_2" intLanes=":flamingo_1_0 :flamingo_1_1 :flamingo_1_2 :flamingo_4_0 :flamingo_10_0 :flamingo_10_1 :flamingo_10_2 :flamingo_13_0 :flamingo_14_0 :flamingo_15_0 :flamingo_15_1 :flamingo_c2_0 :flamingo_c4_0"/>
-    <junction id=":flamingo_22_0" type="internal" x="13.10" y="1594.21" incLanes=":flamingo_9_0" intLanes=":flamingo_4_0 :flamingo_15_0 :flamingo_15_1 :flamingo_c2_0 :flamingo_c3_0"/>
-    <junction id=":flamingo_23_0" type="internal" x="-2.01" y="1597.46" incLanes=":flamingo_13_0 sb_flamingo_pocket_1 sb_flamingo_pocket_2 sb_flamingo_pocket_3" intLanes=":flamingo_0_0 :flamingo_1_0 :flamingo_1_1 :flamingo_1_2 :flamingo_6_0 :flamingo_6_1 :flamingo_8_0 :flamingo_15_0 :flamingo_15_1 :flamingo_17_0 :flamingo_c3_0 :flamingo_c5_0"/>
-    <junction id=":flamingo_24_0" type="internal" x="-12.87" y="1594.10" incLanes=":flamingo_14_0" intLanes=":flamingo_1_0 :flamingo_1_1 :flamingo_1_2 :flamingo_8_0 :flamingo_c4_0 :flamingo_c5_0"/>
-    <junction id=":flamingo_25_0" type="internal" x="-7.82" y="1599.10" incLanes=":flamingo_17_0 flamingo_east_in_1 flamingo_east_in_2" intLanes=":flamingo_1_0 :flamingo_1_1 :flamingo_1_2 :flamingo_4_0 :flamingo_5_0 :flamingo_6_0 :flamingo_6_1 :flamingo_10_0 :flamingo_10_1 :flamingo_10_2 :flamingo_13_0 :flamingo_c1_0 :flamingo_c5_0"/>
-    <junction id=":harmon_18_0" type="internal" x="-13.10" y="1005.79" incLanes=":harmon_0_0" intLanes=":harmon_6_0 :harmon_6_1 :harmon_13_0 :harmon_c0_0 :harmon_c5_0"/>
-    <junction id=":harmon_19_0" type="internal" x="2.01" y="1002.54" incLanes=":harmon_4_0 nb_harmon_pocket_1 nb_harmon_pocket_2 nb_harmon_pocket_3" intLanes=":harmon_6_0 :harmon_6_1 :harmon_8_0 :harmon_9_0 :harmon_10_0 :harmon_10_1 :harmon_10_2 :harmon_15_0 :harmon_15_1 :harmon_17_0 :harmon_c0_0 :harmon_c2_0"/>
-    <junction id=":harmon_20_0" type="internal" x="12.87" y="1005.90" incLanes=":harmon_5_0" intLanes=":harmon_10_0 :harmon_10_1 :harmon_10_2 :harmon_17_0 :harmon_c1_0 :harmon_c2_0"/>
-    <junction id=":harmon_21_0" type="internal" x="7.82" y="1000.90" incLanes=":harmon_8_0 harmon_west_in_1 harmon_west_in_2" intLanes=":harmon_1_0 :harmon_1_1 :harmon_1_2 :harmon_4_0 :harmon_10_0 :harmon_10_1 :harmon_10_2 :harmon_13_0 :harmon_14_0 :harmon_15_0 :harmon_15_1 :harmon_c2_0 :harmon_c4_0"/>
-    <junction id=":harmon_22_0" type="internal" x="13.10" y="994.21" incLanes=":harmon_9_0" intLanes=":harmon_4_0 :harmon_15_0 :harmon_15_1 :harmon_c2_0 :harmon_c3_0"/>
-    <junction id=":harmon_23_0" type="internal" x="-2.01" y="997.46" incLanes=":harmon_13_0 sb_harmon_pocket_1 sb_harmon_pocket_2 sb_harmon_pocket_3" intLanes=":harmon_0_0 :harmon_1_0 :harmon_1_1 :harmon_1_2 :harmon_6_0 :harmon_6_1 :harmon_8_0 :harmon_15_0 :harmon_15_1 :harmon_17_0 :harmon_c3_0 :harmon_c5_0"/>
-    <junction id=":harmon_24_0" type="internal" x="-12.87" y="994.10" incLanes=":harmon_14_0" intLanes=":harmon_1_0 :harmon_1_1 :harmon_1_2 :harmon_8_0 :harmon_c4_0 :harmon_c5_0"/>
-    <junction id=":harmon_25_0" type="internal" x="-7.82" y="999.10" incLanes=":harmon_17_0 harmon_east_in_1 harmon_east_in_2" intLanes=":harmon_1_0 :harmon_1_1 :harmon_1_2 :harmon_4_0 :harmon_5_0 :harmon_6_0 :harmon_6_1 :harmon_10_0 :harmon_10_1 :harmon_10_2 :harmon_13_0 :harmon_c1_0 :harmon_c5_0"/>
+    <junction id=":flamingo_18_0" type="internal" x="-21.60" y="1605.33" incLanes=":flamingo_0_0" intLanes=":flamingo_6_0 :flamingo_6_1 :flamingo_13_0 :flamingo_c0_0 :flamingo_c5_0"/>
+    <junction id=":flamingo_19_0" type="internal" x="2.02" y="1607.51" incLanes=":flamingo_4_0 nb_flamingo_pocket_1 nb_flamingo_pocket_2 nb_flamingo_pocket_3" intLanes=":flamingo_6_0 :flamingo_6_1 :flamingo_8_0 :flamingo_9_0 :flamingo_10_0 :flamingo_10_1 :flamingo_10_2 :flamingo_15_0 :flamingo_15_1 :flamingo_17_0 :flamingo_c0_0 :flamingo_c2_0"/>
+    <junction id=":flamingo_20_0" type="internal" x="11.61" y="1614.40" incLanes=":flamingo_5_0" intLanes=":flamingo_10_0 :flamingo_10_1 :flamingo_10_2 :flamingo_17_0 :flamingo_c1_0 :flamingo_c2_0"/>
+    <junction id=":flamingo_21_0" type="internal" x="18.16" y="1600.90" incLanes=":flamingo_8_0 flamingo_west_in_1 flamingo_west_in_2" intLanes=":flamingo_1_0 :flamingo_1_1 :flamingo_1_2 :flamingo_4_0 :flamingo_10_0 :flamingo_10_1 :flamingo_10_2 :flamingo_13_0 :flamingo_14_0 :flamingo_15_0 :flamingo_15_1 :flamingo_c2_0 :flamingo_c4_0"/>
+    <junction id=":flamingo_22_0" type="internal" x="21.60" y="1594.67" incLanes=":flamingo_9_0" intLanes=":flamingo_4_0 :flamingo_15_0 :flamingo_15_1 :flamingo_c2_0 :flamingo_c3_0"/>
+    <junction id=":flamingo_23_0" type="internal" x="-2.02" y="1592.49" incLanes=":flamingo_13_0 sb_flamingo_pocket_1 sb_flamingo_pocket_2 sb_flamingo_pocket_3" intLanes=":flamingo_0_0 :flamingo_1_0 :flamingo_1_1 :flamingo_1_2 :flamingo_6_0 :flamingo_6_1 :flamingo_8_0 :flamingo_15_0 :flamingo_15_1 :flamingo_17_0 :flamingo_c3_0 :flamingo_c5_0"/>
+    <junction id=":flamingo_24_0" type="internal" x="-11.61" y="1585.60" incLanes=":flamingo_14_0" intLanes=":flamingo_1_0 :flamingo_1_1 :flamingo_1_2 :flamingo_8_0 :flamingo_c4_0 :flamingo_c5_0"/>
+    <junction id=":flamingo_25_0" type="internal" x="-18.16" y="1599.10" incLanes=":flamingo_17_0 flamingo_east_in_1 flamingo_east_in_2" intLanes=":flamingo_1_0 :flamingo_1_1 :flamingo_1_2 :flamingo_4_0 :flamingo_5_0 :flamingo_6_0 :flamingo_6_1 :flamingo_10_0 :flamingo_10_1 :flamingo_10_2 :flamingo_13_0 :flamingo_c1_0 :flamingo_c5_0"/>
+    <junction id=":harmon_18_0" type="internal" x="-21.60" y="1005.33" incLanes=":harmon_0_0" intLanes=":harmon_6_0 :harmon_6_1 :harmon_13_0 :harmon_c0_0 :harmon_c5_0"/>
+    <junction id=":harmon_19_0" type="internal" x="2.02" y="1007.51" incLanes=":harmon_4_0 nb_harmon_pocket_1 nb_harmon_pocket_2 nb_harmon_pocket_3" intLanes=":harmon_6_0 :harmon_6_1 :harmon_8_0 :harmon_9_0 :harmon_10_0 :harmon_10_1 :harmon_10_2 :harmon_15_0 :harmon_15_1 :harmon_17_0 :harmon_c0_0 :harmon_c2_0"/>
+    <junction id=":harmon_20_0" type="internal" x="11.61" y="1014.40" incLanes=":harmon_5_0" intLanes=":harmon_10_0 :harmon_10_1 :harmon_10_2 :harmon_17_0 :harmon_c1_0 :harmon_c2_0"/>
+    <junction id=":harmon_21_0" type="internal" x="18.16" y="1000.90" incLanes=":harmon_8_0 harmon_west_in_1 harmon_west_in_2" intLanes=":harmon_1_0 :harmon_1_1 :harmon_1_2 :harmon_4_0 :harmon_10_0 :harmon_10_1 :harmon_10_2 :harmon_13_0 :harmon_14_0 :harmon_15_0 :harmon_15_1 :harmon_c2_0 :harmon_c4_0"/>
+    <junction id=":harmon_22_0" type="internal" x="21.60" y="994.67" incLanes=":harmon_9_0" intLanes=":harmon_4_0 :harmon_15_0 :harmon_15_1 :harmon_c2_0 :harmon_c3_0"/>
+    <junction id=":harmon_23_0" type="internal" x="-2.02" y="992.49" incLanes=":harmon_13_0 sb_harmon_pocket_1 sb_harmon_pocket_2 sb_harmon_pocket_3" intLanes=":harmon_0_0 :harmon_1_0 :harmon_1_1 :harmon_1_2 :harmon_6_0 :harmon_6_1 :harmon_8_0 :harmon_15_0 :harmon_15_1 :harmon_17_0 :harmon_c3_0 :harmon_c5_0"/>
+    <junction id=":harmon_24_0" type="internal" x="-11.61" y="985.60" incLanes=":harmon_14_0" intLanes=":harmon_1_0 :harmon_1_1 :harmon_1_2 :harmon_8_0 :harmon_c4_0 :harmon_c5_0"/>
+    <junction id=":harmon_25_0" type="internal" x="-18.16" y="999.10" incLanes=":harmon_17_0 harmon_east_in_1 harmon_east_in_2" intLanes=":harmon_1_0 :harmon_1_1 :harmon_1_2 :harmon_4_0 :harmon_5_0 :harmon_6_0 :harmon_6_1 :harmon_10_0 :harmon_10_1 :harmon_10_2 :harmon_13_0 :harmon_c1_0 :harmon_c5_0"/>
     <junction id=":hotelE_in_4_0" type="internal" x="13.90" y="620.08" incLanes=":hotelE_in_0_0" intLanes=":hotelE_in_c0_0"/>
     <junction id=":hotelW_in_4_0" type="internal" x="-13.90" y="1429.92" incLanes=":hotelW_in_0_0" intLanes=":hotelW_in_c0_0"/>
-    <junction id=":sands_18_0" type="internal" x="-13.10" y="2155.79" incLanes=":sands_0_0" intLanes=":sands_6_0 :sands_6_1 :sands_13_0 :sands_c0_0 :sands_c5_0"/>
-    <junction id=":sands_19_0" type="internal" x="2.01" y="2152.54" incLanes=":sands_4_0 nb_sands_pocket_1 nb_sands_pocket_2 nb_sands_pocket_3" intLanes=":sands_6_0 :sands_6_1 :sands_8_0 :sands_9_0 :sands_10_0 :sands_10_1 :sands_10_2 :sands_15_0 :sands_15_1 :sands_17_0 :sands_c0_0 :sands_c2_0"/>
-    <junction id=":sands_20_0" type="internal" x="12.87" y="2155.90" incLanes=":sands_5_0" intLanes=":sands_10_0 :sands_10_1 :sands_10_2 :sands_17_0 :sands_c1_0 :sands_c2_0"/>
-    <junction id=":sands_21_0" type="internal" x="7.82" y="2150.90" incLanes=":sands_8_0 sands_west_in_1 sands_west_in_2" intLanes=":sands_1_0 :sands_1_1 :sands_1_2 :sands_4_0 :sands_10_0 :sands_10_1 :sands_10_2 :sands_13_0 :sands_14_0 :sands_15_0 :sands_15_1 :sands_c2_0 :sands_c4_0"/>
-    <junction id=":sands_22_0" type="internal" x="13.10" y="2144.21" incLanes=":sands_9_0" intLanes=":sands_4_0 :sands_15_0 :sands_15_1 :sands_c2_0 :sands_c3_0"/>
-    <junction id=":sands_23_0" type="internal" x="-2.01" y="2147.46" incLanes=":sands_13_0 sb_sands_pocket_1 sb_sands_pocket_2 sb_sands_pocket_3" intLanes=":sands_0_0 :sands_1_0 :sands_1_1 :sands_1_2 :sands_6_0 :sands_6_1 :sands_8_0 :sands_15_0 :sands_15_1 :sands_17_0 :sands_c3_0 :sands_c5_0"/>
-    <junction id=":sands_24_0" type="internal" x="-12.87" y="2144.10" incLanes=":sands_14_0" intLanes=":sands_1_0 :sands_1_1 :sands_1_2 :sands_8_0 :sands_c4_0 :sands_c5_0"/>
-    <junction id=":sands_25_0" type="internal" x="-7.82" y="2149.10" incLanes=":sands_17_0 sands_east_in_1 sands_east_in_2" intLanes=":sands_1_0 :sands_1_1 :sands_1_2 :sands_4_0 :sands_5_0 :sands_6_0 :sands_6_1 :sands_10_0 :sands_10_1 :sands_10_2 :sands_13_0 :sands_c1_0 :sands_c5_0"/>
-    <junction id=":tropicana_18_0" type="internal" x="-13.10" y="455.79" incLanes=":tropicana_0_0" intLanes=":tropicana_6_0 :tropicana_6_1 :tropicana_13_0 :tropicana_c0_0 :tropicana_c5_0"/>
-    <junction id=":tropicana_19_0" type="internal" x="2.01" y="452.54" incLanes=":tropicana_4_0 nb_tropicana_pocket_1 nb_tropicana_pocket_2 nb_tropicana_pocket_3" intLanes=":tropicana_6_0 :tropicana_6_1 :tropicana_8_0 :tropicana_9_0 :tropicana_10_0 :tropicana_10_1 :tropicana_10_2 :tropicana_15_0 :tropicana_15_1 :tropicana_17_0 :tropicana_c0_0 :tropicana_c2_0"/>
-    <junction id=":tropicana_20_0" type="internal" x="12.87" y="455.90" incLanes=":tropicana_5_0" intLanes=":tropicana_10_0 :tropicana_10_1 :tropicana_10_2 :tropicana_17_0 :tropicana_c1_0 :tropicana_c2_0"/>
-    <junction id=":tropicana_21_0" type="internal" x="7.82" y="450.90" incLanes=":tropicana_8_0 tropicana_west_in_1 tropicana_west_in_2" intLanes=":tropicana_1_0 :tropicana_1_1 :tropicana_1_2 :tropicana_4_0 :tropicana_10_0 :tropicana_10_1 :tropicana_10_2 :tropicana_13_0 :tropicana_14_0 :tropicana_15_0 :tropicana_15_1 :tropicana_c2_0 :tropicana_c4_0"/>
-    <junction id=":tropicana_22_0" type="internal" x="13.10" y="444.21" incLanes=":tropicana_9_0" intLanes=":tropicana_4_0 :tropicana_15_0 :tropicana_15_1 :tropicana_c2_0 :tropicana_c3_0"/>
-    <junction id=":tropicana_23_0" type="internal" x="-2.01" y="447.46" incLanes=":tropicana_13_0 sb_tropicana_pocket_1 sb_tropicana_pocket_2 sb_tropicana_pocket_3" intLanes=":tropicana_0_0 :tropicana_1_0 :tropicana_1_1 :tropicana_1_2 :tropicana_6_0 :tropicana_6_1 :tropicana_8_0 :tropicana_15_0 :tropicana_15_1 :tropicana_17_0 :tropicana_c3_0 :tropicana_c5_0"/>
-    <junction id=":tropicana_24_0" type="internal" x="-12.87" y="444.10" incLanes=":tropicana_14_0" intLanes=":tropicana_1_0 :tropicana_1_1 :tropicana_1_2 :tropicana_8_0 :tropicana_c4_0 :tropicana_c5_0"/>
-    <junction id=":tropicana_25_0" type="internal" x="-7.82" y="449.10" incLanes=":tropicana_17_0 tropicana_east_in_1 tropicana_east_in_2" intLanes=":tropicana_1_0 :tropicana_1_1 :tropicana_1_2 :tropicana_4_0 :tropicana_5_0 :tropicana_6_0 :tropicana_6_1 :tropicana_10_0 :tropicana_10_1 :tropicana_10_2 :tropicana_13_0 :tropicana_c1_0 :tropicana_c5_0"/>
+    <junction id=":sands_18_0" type="internal" x="-21.60" y="2155.33" incLanes=":sands_0_0" intLanes=":sands_6_0 :sands_6_1 :sands_13_0 :sands_c0_0 :sands_c5_0"/>
+    <junction id=":sands_19_0" type="internal" x="2.02" y="2157.51" incLanes=":sands_4_0 nb_sands_pocket_1 nb_sands_pocket_2 nb_sands_pocket_3" intLanes=":sands_6_0 :sands_6_1 :sands_8_0 :sands_9_0 :sands_10_0 :sands_10_1 :sands_10_2 :sands_15_0 :sands_15_1 :sands_17_0 :sands_c0_0 :sands_c2_0"/>
+    <junction id=":sands_20_0" type="internal" x="11.61" y="2164.40" incLanes=":sands_5_0" intLanes=":sands_10_0 :sands_10_1 :sands_10_2 :sands_17_0 :sands_c1_0 :sands_c2_0"/>
+    <junction id=":sands_21_0" type="internal" x="18.16" y="2150.90" incLanes=":sands_8_0 sands_west_in_1 sands_west_in_2" intLanes=":sands_1_0 :sands_1_1 :sands_1_2 :sands_4_0 :sands_10_0 :sands_10_1 :sands_10_2 :sands_13_0 :sands_14_0 :sands_15_0 :sands_15_1 :sands_c2_0 :sands_c4_0"/>
+    <junction id=":sands_22_0" type="internal" x="21.60" y="2144.67" incLanes=":sands_9_0" intLanes=":sands_4_0 :sands_15_0 :sands_15_1 :sands_c2_0 :sands_c3_0"/>
+    <junction id=":sands_23_0" type="internal" x="-2.02" y="2142.49" incLanes=":sands_13_0 sb_sands_pocket_1 sb_sands_pocket_2 sb_sands_pocket_3" intLanes=":sands_0_0 :sands_1_0 :sands_1_1 :sands_1_2 :sands_6_0 :sands_6_1 :sands_8_0 :sands_15_0 :sands_15_1 :sands_17_0 :sands_c3_0 :sands_c5_0"/>
+    <junction id=":sands_24_0" type="internal" x="-11.61" y="2135.60" incLanes=":sands_14_0" intLanes=":sands_1_0 :sands_1_1 :sands_1_2 :sands_8_0 :sands_c4_0 :sands_c5_0"/>
+    <junction id=":sands_25_0" type="internal" x="-18.16" y="2149.10" incLanes=":sands_17_0 sands_east_in_1 sands_east_in_2" intLanes=":sands_1_0 :sands_1_1 :sands_1_2 :sands_4_0 :sands_5_0 :sands_6_0 :sands_6_1 :sands_10_0 :sands_10_1 :sands_10_2 :sands_13_0 :sands_c1_0 :sands_c5_0"/>
+    <junction id=":tropicana_18_0" type="internal" x="-21.60" y="455.33" incLanes=":tropicana_0_0" intLanes=":tropicana_6_0 :tropicana_6_1 :tropicana_13_0 :tropicana_c0_0 :tropicana_c5_0"/>
+    <junction id=":tropicana_19_0" type="internal" x="2.02" y="457.51" incLanes=":tropicana_4_0 nb_tropicana_pocket_1 nb_tropicana_pocket_2 nb_tropicana_pocket_3" intLanes=":tropicana_6_0 :tropicana_6_1 :tropicana_8_0 :tropicana_9_0 :tropicana_10_0 :tropicana_10_1 :tropicana_10_2 :tropicana_15_0 :tropicana_15_1 :tropicana_17_0 :tropicana_c0_0 :tropicana_c2_0"/>
+    <junction id=":tropicana_20_0" type="internal" x="11.61" y="464.40" incLanes=":tropicana_5_0" intLanes=":tropicana_10_0 :tropicana_10_1 :tropicana_10_2 :tropicana_17_0 :tropicana_c1_0 :tropicana_c2_0"/>
+    <junction id=":tropicana_21_0" type="internal" x="18.16" y="450.90" incLanes=":tropicana_8_0 tropicana_west_in_1 tropicana_west_in_2" intLanes=":tropicana_1_0 :tropicana_1_1 :tropicana_1_2 :tropicana_4_0 :tropicana_10_0 :tropicana_10_1 :tropicana_10_2 :tropicana_13_0 :tropicana_14_0 :tropicana_15_0 :tropicana_15_1 :tropicana_c2_0 :tropicana_c4_0"/>
+    <junction id=":tropicana_22_0" type="internal" x="21.60" y="444.67" incLanes=":tropicana_9_0" intLanes=":tropicana_4_0 :tropicana_15_0 :tropicana_15_1 :tropicana_c2_0 :tropicana_c3_0"/>
+    <junction id=":tropicana_23_0" type="internal" x="-2.02" y="442.49" incLanes=":tropicana_13_0 sb_tropicana_pocket_1 sb_tropicana_pocket_2 sb_tropicana_pocket_3" intLanes=":tropicana_0_0 :tropicana_1_0 :tropicana_1_1 :tropicana_1_2 :tropicana_6_0 :tropicana_6_1 :tropicana_8_0 :tropicana_15_0 :tropicana_15_1 :tropicana_17_0 :tropicana_c3_0 :tropicana_c5_0"/>
+    <junction id=":tropicana_24_0" type="internal" x="-11.61" y="435.60" incLanes=":tropicana_14_0" intLanes=":tropicana_1_0 :tropicana_1_1 :tropicana_1_2 :tropicana_8_0 :tropicana_c4_0 :tropicana_c5_0"/>
+    <junction id=":tropicana_25_0" type="internal" x="-18.16" y="449.10" incLanes=":tropicana_17_0 tropicana_east_in_1 tropicana_east_in_2" intLanes=":tropicana_1_0 :tropicana_1_1 :tropicana_1_2 :tropicana_4_0 :tropicana_5_0 :tropicana_6_0 :tropicana_6_1 :tropicana_10_0 :tropicana_10_1 :tropicana_10_2 :tropicana_13_0 :tropicana_c1_0 :tropicana_c5_0"/>
 
     <connection from="flamingo_east_in" to="nb_flamingo_sands" fromLane="1" toLane="1" via=":flamingo_5_0" tl="flamingo" linkIndex="5" dir="r" state="o"/>
     <connection from="flamingo_east_in" to="flamingo_west_out" fromLane="1" toLane="1" via=":flamingo_6_0" tl="flamingo" linkIndex="6" dir="s" state="o"/>
