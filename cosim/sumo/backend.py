@@ -230,7 +230,7 @@ class SumoSim:
         back = back / max(np.hypot(*back), 1e-9)  # unit heading of the lane at the start
         for attempt in range(INSERT_ATTEMPTS):
             grow = 1.0 + min(attempt, 4)
-            behind = (30.0 + 3.0 * speed_mps) * grow
+            behind = 30.0 * grow + 3.0 * speed_mps * (grow - 1.0)
             for vid in tc.lane.getLastStepVehicleIDs(lane_id):
                 if pos_m - behind < tc.vehicle.getLanePosition(vid) < pos_m + 15.0 * grow:
                     tc.vehicle.remove(vid)
