@@ -23,8 +23,14 @@ Search: scipy's differential evolution (fixed seed, deferred updating, so the re
 depend on the number of worker processes; the starting vector is in its first population) over
 a few EIDM attributes within bounds, on the training pairs (or a deterministic subsample), then
 a short bounded Nelder-Mead polish from the best point; the result is then evaluated on all
-training pairs and on the validation split (``split_pairs``, seed 0, 20 %), never searched. ``cosim calibrate-expert`` writes ``cosim/expert_params.json``, which
-``cosim.sumo.backend`` then loads into ``EXPERT_VTYPE``.
+training pairs and on the held-out pairs, never searched.
+
+Split: the project's shared 3:1:1 split by pair id (:func:`driveirl.data.split.split_of`, split
+seed 0), the one DriveIRL trains, validates and is tested on (``driveirl eval-cf --split
+irl-*``): the search sees only the ``train`` pairs (56 of the 100), and the fit is reported on
+``val`` (22) and ``test`` (22). So the expert that records the SUMO demonstrations was never
+fitted to a pair DriveIRL is validated or tested on. ``cosim calibrate-expert`` writes
+``cosim/expert_params.json``, which ``cosim.sumo.backend`` then loads into ``EXPERT_VTYPE``.
 """
 from __future__ import annotations
 
@@ -43,7 +49,8 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from driveirl.data.ngsim import Pair, load_pairs, split_pairs
+from driveirl.data.ngsim import Pair, load_pairs
+from driveirl.data.split import split_of
 
 STEP_S = 0.1  # [s] SUMO step = the data's sample step
 ROAD_SPEED_MPS = 65 * 0.44704  # [m/s] lane speed of the calibration roads (65 mph freeway)
@@ -286,6 +293,17 @@ def subsample(pairs: list[Pair], n: int | None, seed: int = 0) -> list[Pair]:
     return [p for p in pairs if p.pair_id in keep]
 
 
+SPLITS = ("train", "val", "test")  # the parts of split_of; the search uses "train" only
+
+
+def split_parts(pairs: list[Pair], split_seed: int = 0) -> dict[str, list[Pair]]:
+    """{'train', 'val', 'test'}: ``pairs`` by the shared 3:1:1 split (``split_of``), in input order."""
+    parts: dict[str, list[Pair]] = {k: [] for k in SPLITS}
+    for p in pairs:
+        parts[split_of(p.pair_id, split_seed)].append(p)
+    return parts
+
+
 class Objective:
     """Mean spacing RMSE [m] over ``pairs`` of the expert with the parameters ``x`` (picklable)."""
 
@@ -314,9 +332,10 @@ def _pool_map(workers: int):
 
 
 def calibrate(pairs: list[Pair], bounds: dict[str, tuple[float, float]] | None = None, budget: int = 1500,
-              search_pairs: int | None = None, seed: int = 0, split_seed: int = 0, val_frac: float = 0.2,
+              search_pairs: int | None = None, seed: int = 0, split_seed: int = 0,
               workers: int = 2, sumo_seed: int = 0, polish_budget: int = 200, log=print) -> dict:
-    """Fit ``bounds``' attributes on the training split of ``pairs``; the JSON-ready record.
+    """Fit ``bounds``' attributes on the ``train`` part of ``pairs`` (shared split, :func:`split_parts`);
+    the JSON-ready record, with the fit also evaluated on the held-out ``val`` and ``test`` parts.
 
     Differential evolution (``budget`` evaluations, the starting vector in its first
     population, so the result is never worse than the start on the search pairs), then a
@@ -326,7 +345,10 @@ def calibrate(pairs: list[Pair], bounds: dict[str, tuple[float, float]] | None =
     wall0 = time.perf_counter()
     bounds = dict(bounds or DEFAULT_BOUNDS)
     names = list(bounds)
-    train, val = split_pairs(pairs, seed=split_seed, val_frac=val_frac)
+    parts = split_parts(pairs, split_seed)
+    train = parts["train"]
+    if not train:
+        raise ValueError("no training pairs (split_of(pair_id) == 'train') to fit on")
     search = subsample(train, search_pairs, seed=seed)
     x0 = np.array([min(max(start_value(k), bounds[k][0]), bounds[k][1]) for k in names])
     obj = Objective(names, search, seed=sumo_seed)
@@ -377,13 +399,16 @@ def calibrate(pairs: list[Pair], bounds: dict[str, tuple[float, float]] | None =
     search_s = time.perf_counter() - wall0
     fitted = obj.params(best_x)
     start = {k: start_value(k) for k in names}
-    log(f"calibrate: search done in {search_s:.0f} s; evaluating on train and val")
+    log(f"calibrate: search done in {search_s:.0f} s; evaluating on train, val and test")
     evals = {}
     for label, params in (("fitted", fitted), ("start", start)):
-        for split_name, ps in (("train", train), ("val", val), ("search", search)):
-            r = simulate_pairs(ps, params, seed=sumo_seed)
-            evals[(label, split_name)] = r
-    def summary(r: SimResult) -> dict:
+        for split_name, ps in (("train", train), ("val", parts["val"]), ("test", parts["test"]),
+                               ("search", search)):
+            evals[(label, split_name)] = simulate_pairs(ps, params, seed=sumo_seed) if ps else None
+
+    def summary(r: SimResult | None) -> dict:
+        if r is None:  # an empty held-out part (only with a few pairs)
+            return {"n_pairs": 0}
         return {"spacing_rmse_mean_m": round(r.mean_spacing_rmse_m, 4),
                 "spacing_rmse_median_m": round(float(np.median([x.spacing_rmse_m for x in r.runs])), 4),
                 "speed_rmse_mean_mps": round(r.mean_speed_rmse_mps, 4),
@@ -398,11 +423,14 @@ def calibrate(pairs: list[Pair], bounds: dict[str, tuple[float, float]] | None =
         "objective": "mean over pairs of the spacing RMSE [m], free simulation behind the replayed leader",
         "train": {"fitted": summary(evals[("fitted", "train")]), "start": summary(evals[("start", "train")])},
         "val": {"fitted": summary(evals[("fitted", "val")]), "start": summary(evals[("start", "val")])},
+        "test": {"fitted": summary(evals[("fitted", "test")]), "start": summary(evals[("start", "test")])},
         "search": {"fitted": summary(evals[("fitted", "search")]), "start": summary(evals[("start", "search")]),
                    "best_objective_m": round(best_f, 4)},
         "pairs": {"search": [p.pair_id for p in search], "train": [p.pair_id for p in train],
-                  "val": [p.pair_id for p in val]},
-        "split": {"seed": split_seed, "val_frac": val_frac},
+                  "val": [p.pair_id for p in parts["val"]], "test": [p.pair_id for p in parts["test"]]},
+        "split": {"seed": split_seed, "method": "driveirl.data.split.split_of (3:1:1 by sha256 of "
+                  "'seed:pair_id'), shared with driveirl train and eval-cf --split irl-*",
+                  "fit": "train", "held_out": ["val", "test"]},
         "optimizer": {"method": "scipy.optimize.differential_evolution", "seed": seed, "budget": budget,
                       "popsize_total": pop, "generations": int(res.nit), "nfev": int(res.nfev),
                       "message": str(res.message), "workers": workers, "polish": polish},
@@ -448,7 +476,9 @@ def add_calibrate_parser(subparsers) -> argparse.ArgumentParser:
     p = subparsers.add_parser(
         "calibrate-expert", help="fit the expert's EIDM car-following parameters to the NGSIM training pairs",
         description="Free simulation in SUMO of the expert type behind each pair's replayed leader; "
-                    "differential evolution on the mean spacing RMSE; writes cosim/expert_params.json.")
+                    "differential evolution on the mean spacing RMSE over the training pairs of the shared "
+                    "3:1:1 split (split_of == 'train'), reported on them and on the held-out val and test "
+                    "pairs; writes cosim/expert_params.json.")
     p.add_argument("--pairs", default=None,
                    help="vendored folder (default driveirl/data/ngsim_i80), a pairs.npz, or the shared format folder")
     p.add_argument("--budget", type=int, default=1500, help="objective evaluations of the search (default 1500)")
@@ -471,6 +501,8 @@ def main_calibrate(args) -> int:
         pairs = load_pairs(args.pairs)
         if args.budget < 1:
             raise ValueError("--budget must be >= 1")
+        if not split_parts(pairs)["train"]:
+            raise ValueError("no training pairs (split_of(pair_id) == 'train') among the pairs")
     except (FileNotFoundError, ValueError, KeyError) as err:
         print(f"cosim calibrate-expert: error: {err}", file=sys.stderr)
         return 2
@@ -492,7 +524,9 @@ def format_record(rec: dict) -> str:
         rows.append(f"| {k} | {rec['start_vtype'][k]:g} | {v:g} | [{lo:g}, {hi:g}] |")
     rows += ["", "| split | pairs | spacing RMSE start [m] | spacing RMSE fitted [m] | speed RMSE start / fitted [m/s] |",
              "|---|---|---|---|---|"]
-    for split in ("train", "val"):
+    for split in ("train", "val", "test"):
+        if split not in rec or not rec[split]["fitted"].get("n_pairs"):
+            continue
         s, f = rec[split]["start"], rec[split]["fitted"]
         rows.append(f"| {split} | {f['n_pairs']} | {s['spacing_rmse_mean_m']:.3f} | {f['spacing_rmse_mean_m']:.3f} | "
                     f"{s['speed_rmse_mean_mps']:.3f} / {f['speed_rmse_mean_mps']:.3f} |")

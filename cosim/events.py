@@ -12,8 +12,8 @@ import math
 
 import numpy as np
 
-from cosim.scenario import (AfterTrigger, Brake, CutIn, GapTrigger, PositionTrigger, PullOut, Scenario,
-                            SpawnPedestrian, SpawnVehicle, Stop, SwitchSignal, TimeTrigger, TTCTrigger)
+from cosim.scenario import (AfterTrigger, CutIn, GapTrigger, PositionTrigger, PullOut, Scenario, SpawnPedestrian,
+                            SpawnVehicle, Stop, SwitchSignal, TimeTrigger)
 from cosim.sumo.backend import EGO_ID, SumoSim, actor_id, walk_ends
 from driveirl.api import EgoState
 

@@ -10,8 +10,6 @@ embedded as a base64 data URI: the page can be mailed or archived alone.
 """
 from __future__ import annotations
 
-import base64
-import html
 import io
 import json
 import math
@@ -26,6 +24,7 @@ from matplotlib.lines import Line2D
 from matplotlib.patches import Patch, Polygon
 from PIL import Image
 
+from cosim.document import fmt, html_page, markdown, png
 from cosim.metrics import COMFORT_BOUNDS, TAILGATE_GAP_M, TTC_BOUND_S, TTC_HORIZON_S, comfort_signals, lead_gap, min_ttc
 from cosim.networks import network_files
 from cosim.sumo.mapping import lane_polygon, load_net_map
@@ -86,9 +85,9 @@ def write_report(out_dir: Path, record: dict, log: RunLog, expert: RunLog | None
         paths[kind].write_bytes(data)
     blocks = _blocks(record, log, focus, why, replay)
     paths["markdown"] = out_dir / FILES["markdown"]
-    paths["markdown"].write_text(_markdown(blocks))
+    paths["markdown"].write_text(markdown(blocks, FILES))
     paths["html"] = out_dir / FILES["html"]
-    paths["html"].write_text(_html(blocks, images))
+    paths["html"].write_text(html_page(blocks, images, FILES))
     return paths
 
 
@@ -150,12 +149,6 @@ def _expert_intervals(log: RunLog) -> list[tuple[float, float]]:
     d = np.diff(np.concatenate([[0], m, [0]]))
     starts, ends = np.flatnonzero(d == 1), np.flatnonzero(d == -1)
     return [(float(log.t[a]), float(log.t[b - 1] + log.dt)) for a, b in zip(starts, ends)]
-
-
-def _png(fig: Figure, dpi: int) -> bytes:
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=dpi)
-    return buf.getvalue()
 
 
 @lru_cache(maxsize=8)
@@ -224,7 +217,7 @@ def _time_plot(record: dict, log: RunLog, expert: RunLog | None, ttc: np.ndarray
     for ax in axes:
         ax.grid(alpha=0.3)
     fig.suptitle(_title(record))
-    return _png(fig, dpi=80)
+    return png(fig, dpi=80)
 
 
 # ---- top-down scene -----------------------------------------------------------------------
@@ -354,7 +347,7 @@ def _topdown(log: RunLog, expert: RunLog | None, i: int, why: str) -> bytes:
     """The ego-centred scene at step i, as a PNG."""
     fig, scene = _scene_figure(log, expert, 7.0)
     scene.show(i, f"{_frame_title(log, i)}; {why}")
-    return _png(fig, dpi=90)
+    return png(fig, dpi=90)
 
 
 def _replay(log: RunLog, expert: RunLog | None) -> bytes:
@@ -389,15 +382,6 @@ _COLOUR_KEY = ("Ego red, expert blue, other agents yellow, route orange, chosen 
                "proposals faint (grey: rejected by the safety filter), stop lines by signal state.")
 
 
-def _fmt(v) -> str:
-    if v is None:
-        return "-"
-    if isinstance(v, bool):
-        return "yes" if v else "no"
-    if isinstance(v, float):
-        return f"{v:.3f}" if math.isfinite(v) else str(v)
-    return str(v)
-
 
 def _xy(tk: dict) -> str:
     if tk.get("x_m") is None or tk.get("y_m") is None:
@@ -406,12 +390,12 @@ def _xy(tk: dict) -> str:
 
 
 def _event_times(e: dict) -> str:
-    return ", ".join(f"{k[2:-2]} {_fmt(v)} s" for k, v in e.items() if k.startswith("t_") and k.endswith("_s"))
+    return ", ".join(f"{k[2:-2]} {fmt(v)} s" for k, v in e.items() if k.startswith("t_") and k.endswith("_s"))
 
 
 def _event_other(e: dict) -> str:
     skip = {"type", "actor", "phase"}
-    return ", ".join(f"{k}={_fmt(v)}" for k, v in e.items()
+    return ", ".join(f"{k}={fmt(v)}" for k, v in e.items()
                      if k not in skip and not (k.startswith("t_") and k.endswith("_s")))
 
 
@@ -420,21 +404,21 @@ def _blocks(record: dict, log: RunLog, focus: int, why: str, replay: bool) -> li
     ("table", header, rows), ("img", kind, caption), ("links", [(text, href)])."""
     links = [("HTML report", FILES["html"])] + ([("replay", FILES["replay"])] if replay else [])
     out: list[tuple] = [("h1", _title(record)), ("links", links), ("h2", "Metrics"),
-                        ("table", ("metric", "value"), [(k, _fmt(record.get(k))) for k in METRIC_KEYS])]
+                        ("table", ("metric", "value"), [(k, fmt(record.get(k))) for k in METRIC_KEYS])]
     out.append(("h2", "Takeovers"))
     takeovers = record.get("takeovers") or []
     if takeovers:
         header = ("#", "t [s]", "place (x, y) [m]", "route s [m]", "reason", "detail", "distance since last [m]")
         out.append(("table", header,
-                    [(str(n + 1), _fmt(tk.get("t_s")), _xy(tk), _fmt(tk.get("route_s_m")), _fmt(tk.get("reason")),
-                      _fmt(tk.get("detail")), _fmt(tk.get("distance_since_last_m"))) for n, tk in enumerate(takeovers)]))
+                    [(str(n + 1), fmt(tk.get("t_s")), _xy(tk), fmt(tk.get("route_s_m")), fmt(tk.get("reason")),
+                      fmt(tk.get("detail")), fmt(tk.get("distance_since_last_m"))) for n, tk in enumerate(takeovers)]))
     else:
         out.append(("p", "none"))
     out.append(("h2", "Events"))
     events = record.get("events") or []
     if events:
         out.append(("table", ("type", "actor", "phase", "times", "other"),
-                    [(_fmt(e.get("type")), _fmt(e.get("actor")), _fmt(e.get("phase")), _event_times(e), _event_other(e))
+                    [(fmt(e.get("type")), fmt(e.get("actor")), fmt(e.get("phase")), _event_times(e), _event_other(e))
                      for e in events]))
     else:
         out.append(("p", "none"))
@@ -448,54 +432,3 @@ def _blocks(record: dict, log: RunLog, focus: int, why: str, replay: bool) -> li
     return out
 
 
-def _md_cell(s: str) -> str:
-    return s.replace("|", "\\|").replace("\n", " ")
-
-
-def _markdown(blocks: list[tuple]) -> str:
-    lines = []
-    for b in blocks:
-        if b[0] == "h1":
-            lines += [f"# {b[1]}", ""]
-        elif b[0] == "h2":
-            lines += [f"## {b[1]}", ""]
-        elif b[0] == "p":
-            lines += [b[1], ""]
-        elif b[0] == "links":
-            lines += [" - ".join(f"[{text}]({href})" for text, href in b[1]), ""]
-        elif b[0] == "table":
-            lines += ["| " + " | ".join(b[1]) + " |", "|" + "---|" * len(b[1])]
-            lines += ["| " + " | ".join(_md_cell(c) for c in row) + " |" for row in b[2]]
-            lines.append("")
-        elif b[0] == "img":
-            lines += [f"![{b[1]}]({FILES[b[1]]})", "", b[2], ""]
-    return "\n".join(lines)
-
-
-_CSS = ("body{font-family:sans-serif;max-width:1000px;margin:2em auto;color:#222}"
-        "table{border-collapse:collapse;margin:0.5em 0}td,th{border:1px solid #ccc;padding:3px 8px;text-align:left}"
-        "th{background:#f2f2f2}img{max-width:100%;display:block;margin:0.5em 0}figcaption{color:#555;font-size:0.9em}")
-_MIME = {"png": "image/png", "gif": "image/gif"}
-
-
-def _html(blocks: list[tuple], images: dict[str, bytes]) -> str:
-    e = html.escape
-    title = next(b[1] for b in blocks if b[0] == "h1")
-    parts = ["<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">', f"<title>{e(title)}</title>",
-             f"<style>{_CSS}</style></head><body>"]
-    for b in blocks:
-        if b[0] in ("h1", "h2", "p"):
-            parts.append(f"<{b[0]}>{e(b[1])}</{b[0]}>")
-        elif b[0] == "links":
-            continue  # the page embeds what the Markdown links to
-        elif b[0] == "table":
-            parts.append("<table><tr>" + "".join(f"<th>{e(h)}</th>" for h in b[1]) + "</tr>")
-            parts += ["<tr>" + "".join(f"<td>{e(c)}</td>" for c in row) + "</tr>" for row in b[2]]
-            parts.append("</table>")
-        elif b[0] == "img":
-            mime = _MIME[FILES[b[1]].rsplit(".", 1)[1]]
-            data = base64.b64encode(images[b[1]]).decode("ascii")
-            parts.append(f'<figure><img alt="{e(b[1])}" src="data:{mime};base64,{data}">'
-                         f"<figcaption>{e(b[2])}</figcaption></figure>")
-    parts.append("</body></html>")
-    return "\n".join(parts) + "\n"

@@ -16,6 +16,7 @@ from pathlib import Path
 
 import numpy as np
 
+from cosim.document import fmt
 from cosim.metrics import compute_metrics
 from cosim.report import write_report
 from cosim.runner import EXPERT, RunOutput, expert_reference, simulate
@@ -91,19 +92,10 @@ def takeover_summary(takeovers: list[dict], metrics: dict) -> dict:
             "takeover_reasons": {r: sum(t["reason"] == r for t in takeovers) for r in sorted({t["reason"] for t in takeovers})}}
 
 
-def _fmt(v) -> str:
-    if v is None:
-        return "-"
-    if isinstance(v, bool):
-        return "yes" if v else "no"
-    if isinstance(v, float):
-        return f"{v:.3f}"
-    return str(v)
-
 
 def summary_table(record: dict) -> str:
     rows = [("scenario", record["scenario"]), ("planner", record["planner"]), ("seed", record["seed"])]
     rows += [(k, record.get(k)) for k in SUMMARY_KEYS]
     rows += [("end", record.get("end_reason"))]
     w = max(len(k) for k, _ in rows)
-    return "\n".join(f"{k:<{w}}  {_fmt(v)}" for k, v in rows)
+    return "\n".join(f"{k:<{w}}  {fmt(v)}" for k, v in rows)

@@ -94,7 +94,6 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
         while sim.time < sc.warmup_s - 1e-9:
             sim.step()
         sim.add_ego(edges, sc.ego.start_lane, sc.ego.start_pos_m, sc.ego.speed_mps, external)
-        t0 = sim.time
         sur = sim.read()
         c = front_to_centre(sur.ego_front_xy, sur.ego_yaw, sc.ego.length_m)
         ego = EgoState(t=0.0, x=float(c[0]), y=float(c[1]), yaw=sur.ego_yaw, v=sur.ego_speed, a=0.0,

@@ -222,7 +222,7 @@ class ResultLog:
 
 # ---- backends ----------------------------------------------------------------------------------
 def _worker_main(conn) -> None:
-    from driveirl.planner import DriveIRLPlanner  # noqa: F401  (import torch etc. once per worker)
+    import driveirl.planner  # noqa: F401  (torch and friends load once per worker, not per run)
 
     while True:
         task = conn.recv()

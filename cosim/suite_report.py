@@ -19,17 +19,15 @@ with the Agg canvas (no pyplot), as cosim/report.py.
 from __future__ import annotations
 
 import argparse
-import base64
-import html
-import io
 import json
 import math
 import warnings
 from pathlib import Path
 
-from matplotlib.backends.backend_agg import FigureCanvasAgg
 from matplotlib.figure import Figure
 from scipy import stats
+
+from cosim.document import html_page, markdown, png
 
 SCHEMA = "cosim.suite_report/1"
 LEVEL = 0.95  # confidence level of every interval
@@ -528,71 +526,7 @@ def _blocks(summary: dict, has_report) -> list[tuple]:
     return blocks
 
 
-def _md_cell(c) -> str:
-    if isinstance(c, tuple) and c[0] == "link":
-        return f"[{c[1]}]({c[2]})"
-    return str(c).replace("|", "\\|").replace("\n", " ")
-
-
-def _markdown(blocks: list[tuple]) -> str:
-    lines = []
-    for b in blocks:
-        if b[0] == "h1":
-            lines += [f"# {b[1]}", ""]
-        elif b[0] == "h2":
-            lines += [f"## {b[1]}", ""]
-        elif b[0] == "p":
-            lines += [b[1], ""]
-        elif b[0] == "table":
-            lines += ["| " + " | ".join(b[1]) + " |", "|" + "---|" * len(b[1])]
-            lines += ["| " + " | ".join(_md_cell(c) for c in row) + " |" for row in b[2]]
-            lines.append("")
-        elif b[0] == "img":
-            lines += [f"![{b[1]}]({FILES[b[1]]})", "", b[2], ""]
-    return "\n".join(lines)
-
-
-_CSS = ("body{font-family:sans-serif;max-width:1200px;margin:2em auto;color:#222}"
-        "table{border-collapse:collapse;margin:0.5em 0;font-size:0.9em}"
-        "td,th{border:1px solid #ccc;padding:3px 8px;text-align:left}"
-        "th{background:#f2f2f2}img{max-width:100%;display:block;margin:0.5em 0}"
-        "figcaption{color:#555;font-size:0.9em}")
-
-
-def _html_cell(c) -> str:
-    if isinstance(c, tuple) and c[0] == "link":
-        return f'<a href="{html.escape(c[2], quote=True)}">{html.escape(c[1])}</a>'
-    return html.escape(str(c))
-
-
-def _html(blocks: list[tuple], images: dict[str, bytes]) -> str:
-    e = html.escape
-    title = next(b[1] for b in blocks if b[0] == "h1")
-    parts = ["<!DOCTYPE html>", '<html lang="en"><head><meta charset="utf-8">', f"<title>{e(title)}</title>",
-             f"<style>{_CSS}</style></head><body>"]
-    for b in blocks:
-        if b[0] in ("h1", "h2", "p"):
-            parts.append(f"<{b[0]}>{e(b[1])}</{b[0]}>")
-        elif b[0] == "table":
-            parts.append("<table><tr>" + "".join(f"<th>{e(h)}</th>" for h in b[1]) + "</tr>")
-            parts += ["<tr>" + "".join(f"<td>{_html_cell(c)}</td>" for c in row) + "</tr>" for row in b[2]]
-            parts.append("</table>")
-        elif b[0] == "img":
-            data = base64.b64encode(images[b[1]]).decode("ascii")
-            parts.append(f'<figure><img alt="{e(b[1])}" src="data:image/png;base64,{data}">'
-                         f"<figcaption>{e(b[2])}</figcaption></figure>")
-    parts.append("</body></html>")
-    return "\n".join(parts) + "\n"
-
-
 # ---- figures --------------------------------------------------------------------------------------
-def _png(fig: Figure, dpi: int = 100) -> bytes:
-    FigureCanvasAgg(fig)
-    buf = io.BytesIO()
-    fig.savefig(buf, format="png", dpi=dpi)
-    return buf.getvalue()
-
-
 def _bars(ax, summary: dict, value, with_all: bool, yerr=None, legend: bool = True) -> None:
     """Grouped bars: one group per family (plus 'all'), one bar per planner."""
     planners = summary["totals"]["planners"]
@@ -639,7 +573,7 @@ def _takeover_figure(summary: dict) -> bytes:
 
     _bars(ax, summary, val, with_all=True, yerr=err)
     ax.set_ylabel("takeovers per 100 km")
-    return _png(fig)
+    return png(fig)
 
 
 def _scores_figure(summary: dict) -> bytes:
@@ -649,7 +583,7 @@ def _scores_figure(summary: dict) -> bytes:
         _bars(ax, summary, lambda g, k=key: g[k], with_all=True, legend=i == 0)
         ax.set_ylim(0, 1.05)
         ax.set_ylabel(f"mean {label}")
-    return _png(fig)
+    return png(fig)
 
 
 # ---- files ----------------------------------------------------------------------------------------
@@ -681,9 +615,9 @@ def write_suite_report(out_dir: Path, records: list[dict], summary: dict, previo
         paths[kind].write_bytes(data)
     blocks = _blocks(summary, has_report)
     paths["markdown"] = out_dir / FILES["markdown"]
-    paths["markdown"].write_text(_markdown(blocks))
+    paths["markdown"].write_text(markdown(blocks, FILES))
     paths["html"] = out_dir / FILES["html"]
-    paths["html"].write_text(_html(blocks, images))
+    paths["html"].write_text(html_page(blocks, images, FILES))
     return paths
 
 

@@ -17,7 +17,8 @@ net gap = spacing - leader_length. The lane's speed limit is 65 mph (29.06 m/s, 
 
 Per pair: spacing RMSE [m] and speed RMSE [m/s] of the simulated follower against the real one
 over every sample (the first included, where both agree), collision-free (net gap > 0 at every
-sample) and the minimum net gap [m]. The run goes on after a collision (the ego drives through
+sample), the minimum net gap [m] and the mean lag [m] (real minus simulated follower position
+= simulated minus real net gap; > 0 when the simulated follower hangs back). The run goes on after a collision (the ego drives through
 the leader), so the RMSEs of a colliding pair are still defined but are large.
 """
 from __future__ import annotations
@@ -61,6 +62,9 @@ class PairResult:
     real_min_gap_m: float  # [m] the human follower's minimum net gap
     mean_plan_ms: float | None  # [ms] None on the vectorised IDM path (no plan() calls)
     statuses: dict = field(default_factory=dict)  # plan status -> count
+    # [m] mean over samples of (real follower x - simulated follower x) = simulated net gap - real
+    # net gap: > 0 when the simulated follower stays behind the human (lags), < 0 when it is ahead
+    mean_lag_m: float = float("nan")
     # time series (not in the JSON): simulated follower front x [m, data frame] and speed [m/s]
     x_sim: np.ndarray | None = None
     v_sim: np.ndarray | None = None
@@ -151,7 +155,8 @@ def replay_pair(pair: Pair, planner, speed_limit_mps: float = SPEED_LIMIT_MPS,
         collision_free=bool(hit.size == 0), min_gap_m=float(gap.min()),
         first_collision_t_s=float(hit[0] * DT_S) if hit.size else None,
         real_min_gap_m=float(pair.net_gap.min()), mean_plan_ms=float(np.mean(plan_ms)) if plan_ms else 0.0,
-        statuses=statuses, x_sim=x_front if keep_series else None, v_sim=v_sim if keep_series else None)
+        statuses=statuses, mean_lag_m=float(np.mean(pair.x_follower - x_front)),
+        x_sim=x_front if keep_series else None, v_sim=v_sim if keep_series else None)
 
 
 def _idm_fast_ok(planner) -> bool:
@@ -225,7 +230,8 @@ def replay_idm_batch(pairs: list[Pair], planner, speed_limit_mps: float = SPEED_
             collision_free=bool(hit.size == 0), min_gap_m=float(gapn.min()),
             first_collision_t_s=float(hit[0] * DT_S) if hit.size else None,
             real_min_gap_m=float(q.net_gap.min()), mean_plan_ms=None,
-            statuses={"nominal": q.n - 1}, x_sim=xs.copy(), v_sim=vs.copy()))
+            statuses={"nominal": q.n - 1}, mean_lag_m=float(np.mean(q.x_follower - xs)),
+            x_sim=xs.copy(), v_sim=vs.copy()))
     return out
 
 
@@ -278,6 +284,7 @@ def summarize(results: list[PairResult], planner_name: str, options: dict | None
         "collision_free_frac": mean([float(r.collision_free) for r in results]),
         "min_gap_m": float(min(r.min_gap_m for r in results)) if n else float("nan"),
         "spacing_rmse_median_m": float(np.median([r.spacing_rmse_m for r in results])) if n else float("nan"),
+        "lag_mean_m": mean([r.mean_lag_m for r in results]),
         "mean_plan_ms": (mean([r.mean_plan_ms for r in results])
                          if n and all(r.mean_plan_ms is not None for r in results) else None),
         "vectorised": bool(n) and all(r.mean_plan_ms is None for r in results),
@@ -294,6 +301,7 @@ def format_summary(s: dict) -> str:
              f"  speed RMSE mean     {s['speed_rmse_mean_mps']:.3f} m/s",
              f"  collision-free      {s['collision_free_frac'] * 100:.1f} %",
              f"  min net gap         {s['min_gap_m']:.3f} m",
+             f"  mean lag            {s['lag_mean_m']:+.3f} m  (simulated minus real net gap; > 0: behind the human)",
              ("  plan time mean      (vectorised IDM path)" if s["mean_plan_ms"] is None
               else f"  plan time mean      {s['mean_plan_ms']:.3f} ms") + f"   wall {s['wall_s']:.1f} s"]
     return "\n".join(lines)

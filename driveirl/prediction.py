@@ -131,7 +131,7 @@ def predict(
     t = np.asarray(t, dtype=float)
     if cfg.stop_lines and map.signals:
         agents = with_stop_lines(agents, map, ego, cfg)
-    N, T = agents.capacity, len(t)
+    T = len(t)
     valid = np.asarray(agents.valid, bool)
     xy0 = np.asarray(agents.xy, float)
     yaw0 = np.asarray(agents.yaw, float)

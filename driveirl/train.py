@@ -53,7 +53,6 @@ import hashlib
 import json
 import math
 import multiprocessing as mp
-import os
 import sys
 import time
 from dataclasses import dataclass, field, replace

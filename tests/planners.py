@@ -3,7 +3,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from driveirl.api import PlannerInput, PlanResult, Trajectory
+from driveirl.api import PlannerInput, PlanResult
 from driveirl.baselines import ConstantSpeedPlanner
 
 

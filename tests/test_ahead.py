@@ -118,7 +118,6 @@ def test_shapes_and_vectorised_over_time_and_proposals():
 def _reference(ego_xy, ego_yaw, L, W, ag, margin, rng_max):
     """Brute force over every (p, t, n): corners in the ego frame, dense sampling of the box
     inside the corridor (no pruning)."""
-    from driveirl.geometry import box_corners
 
     P, T = ego_yaw.shape
     c = W / 2 + margin

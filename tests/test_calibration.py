@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 
 from cosim.calibration import (DEFAULT_BOUNDS, EXPERT_PARAMS_PATH, Objective, calibrate, parse_param_bounds,
-                               road_length_m, simulate_pairs, start_value, subsample)
-from driveirl.data.ngsim import COLUMNS, load_pairs
+                               road_length_m, simulate_pairs, split_parts, start_value, subsample)
+from driveirl.data.ngsim import COLUMNS, load_pairs, select_split
+from driveirl.data.split import split_of
 
 
 def _short(p, n):
@@ -55,15 +56,50 @@ def test_objective_is_deterministic_and_reacts_to_parameters(short_pairs):
     assert obj([2.4, 4.5]) != f1
 
 
+def _renamed_pairs(short_pairs, want=(("train", 4), ("val", 1), ("test", 1))):
+    """Copies of the short pairs renamed so that the shared split gives ``want`` of each part."""
+    need, out, k = dict(want), [], 0
+    while any(need.values()):
+        p = short_pairs[k % len(short_pairs)]
+        q = dataclasses.replace(p, pair_id=f"{p.pair_id}_{k}")
+        part = split_of(q.pair_id, 0)
+        if need.get(part, 0) > 0:
+            need[part] -= 1
+            out.append(q)
+        k += 1
+    return out
+
+
 def test_tiny_calibration_never_gets_worse_than_the_start(short_pairs):
-    pairs = [dataclasses.replace(p, pair_id=f"{p.pair_id}_{k}") for k in range(3) for p in short_pairs]
+    pairs = _renamed_pairs(short_pairs)
     rec = calibrate(pairs, {"tau": DEFAULT_BOUNDS["tau"], "minGap": DEFAULT_BOUNDS["minGap"]}, budget=16,
                     workers=1, polish_budget=6, log=lambda *_: None)
     assert set(rec["vtype"]) == {"tau", "minGap"}
     assert rec["search"]["fitted"]["spacing_rmse_mean_m"] <= rec["search"]["start"]["spacing_rmse_mean_m"] + 1e-9
     assert rec["train"]["fitted"]["teleports"] == 0
-    assert len(rec["pairs"]["train"]) + len(rec["pairs"]["val"]) == len(pairs)
+    # the search sees only the shared split's train part; val and test are held out and reported
+    assert {p.pair_id for p in pairs if split_of(p.pair_id, 0) == "train"} == set(rec["pairs"]["train"])
+    assert set(rec["pairs"]["search"]) <= set(rec["pairs"]["train"])
+    assert len(rec["pairs"]["val"]) == 1 and len(rec["pairs"]["test"]) == 1
+    assert rec["val"]["fitted"]["n_pairs"] == 1 and rec["test"]["fitted"]["n_pairs"] == 1
+    assert rec["split"]["fit"] == "train" and rec["split"]["seed"] == 0
+    assert set(rec) >= {"vtype", "start_vtype", "bounds", "train", "val", "search", "pairs", "split",
+                        "optimizer", "sumo", "timing_s"}
     json.dumps(rec)  # JSON-ready
+
+
+def test_split_is_the_shared_one():
+    pairs = load_pairs()
+    parts = split_parts(pairs)
+    assert {k: len(v) for k, v in parts.items()} == {"train": 56, "val": 22, "test": 22}
+    for k, v in parts.items():  # the trainer's and eval-cf's irl-* parts, pair for pair
+        assert [p.pair_id for p in v] == [p.pair_id for p in select_split(pairs, f"irl-{k}")]
+
+
+def test_no_training_pair_is_an_error(short_pairs):
+    pairs = [q for q in _renamed_pairs(short_pairs, (("val", 1), ("test", 1)))]
+    with pytest.raises(ValueError, match="no training pairs"):
+        calibrate(pairs, {"tau": DEFAULT_BOUNDS["tau"]}, budget=4, workers=1, polish_budget=0, log=lambda *_: None)
 
 
 def test_helpers():

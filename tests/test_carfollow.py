@@ -17,7 +17,7 @@ from driveirl.registry import make_planner
 from tests.test_ngsim import write_shared_format
 
 JSON_KEYS = {"spacing_rmse_mean_m", "speed_rmse_mean_mps", "collision_free_frac", "min_gap_m", "n_pairs",
-             "planner", "per_pair"}
+             "planner", "per_pair", "lag_mean_m"}
 
 
 def make_pair(pair_id: str, x_f, v_f, x_l, v_l, leader_length=4.5, dt=0.1) -> Pair:
@@ -67,6 +67,27 @@ def test_idm_on_a_steady_pair_is_accurate_and_collision_free():
     assert r.spacing_rmse_m < 0.2
     assert r.speed_rmse_mps < 0.05
     assert r.x_sim[0] == pytest.approx(100.0)  # the ego starts as the real follower
+
+
+def test_mean_lag_is_the_position_deficit_to_the_human():
+    # the human follower (x_f) drives 2 m/s faster than the leader and closes in; the replayed
+    # constant-speed follower keeps the leader's speed, so it falls behind the human linearly
+    n = 101
+    t = 0.1 * np.arange(n)
+    x_l = 200.0 + 10.0 * t
+    x_f = 150.0 + 12.0 * t
+    pair = make_pair("lag", x_f, np.r_[10.0, np.full(n - 1, 12.0)], x_l, np.full(n, 10.0))
+    r = replay_pair(pair, make_planner("constant_speed"), keep_series=True)
+    assert np.allclose(r.x_sim, 150.0 + 10.0 * t)
+    assert r.mean_lag_m == pytest.approx(np.mean(2.0 * t))
+    # the sign convention: simulated minus real net gap
+    sim_gap = pair.x_leader - r.x_sim - pair.leader_length
+    assert r.mean_lag_m == pytest.approx(np.mean(sim_gap - pair.net_gap))
+    s = evaluate([pair], "constant_speed")
+    assert s["lag_mean_m"] == pytest.approx(r.mean_lag_m) and "mean_lag_m" in s["per_pair"][0]
+    # the vectorised IDM path reports it too, equal to the loop
+    fast = replay_idm_batch([pair], make_planner("idm"))[0]
+    assert fast.mean_lag_m == pytest.approx(replay_pair(pair, make_planner("idm")).mean_lag_m, abs=1e-6)
 
 
 def test_constant_speed_into_a_braking_leader_collides():

@@ -325,8 +325,8 @@ def test_turnarounds(net, meta):
         (x0, _), (x1, _) = shape[0], shape[-1]
         assert x0 * x1 < 0, "it joins the other carriageway"
         # it turns the car round: heading in +-y at both ends, opposite
-        (ax, ay), (bx, by) = shape[0], shape[1]
-        (cx, cy), (dx, dy) = shape[-2], shape[-1]
+        (_, ay), (_, by) = shape[0], shape[1]
+        (_, cy), (_, dy) = shape[-2], shape[-1]
         assert sign * (by - ay) > 0 and sign * (dy - cy) < 0
     # background routes are unaffected: only the loop routes use a turnaround
     loops = {r for r in meta["routes"] if _uses_turnaround(meta, r)}

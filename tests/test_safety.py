@@ -4,7 +4,7 @@ import pytest
 from driveirl.api import AgentKind, EgoState, Route
 from driveirl.generation import ProposalConfig, generate
 from driveirl.geometry import arc_length, resample
-from driveirl.proposals import PredictedAgents, ProposalSet
+from driveirl.proposals import PredictedAgents
 from driveirl.safety import (
     SafetyConfig,
     box_overlaps,
