@@ -292,7 +292,10 @@ class SumoSim:
     def read(self) -> Surroundings:
         K, tc = self.K, self.tc
         res = tc.vehicle.getContextSubscriptionResults(EGO_ID)
-        me = res[EGO_ID]
+        me = res.get(EGO_ID) or {  # off every lane (placed there by moveToXY), SUMO omits the ego itself
+            K.VAR_ANGLE: tc.vehicle.getAngle(EGO_ID), K.VAR_POSITION: tc.vehicle.getPosition(EGO_ID),
+            K.VAR_SPEED: tc.vehicle.getSpeed(EGO_ID), K.VAR_ACCELERATION: tc.vehicle.getAcceleration(EGO_ID),
+            K.VAR_LANE_ID: tc.vehicle.getLaneID(EGO_ID)}
         ego_yaw = float(angle_to_yaw(me[K.VAR_ANGLE]))
         ego_front = np.asarray(me[K.VAR_POSITION], float)
         rows = []
