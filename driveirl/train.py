@@ -14,12 +14,31 @@ Pipeline (``train(config)``):
    candidate with the least mean position distance to the expert future over the candidates'
    horizon, 8 s); windows without a safe candidate are skipped and counted. The softmax runs
    over the safe candidates of the scene (the set the planner chooses from).
+   Label filter (off by default; the paper's handling of "possibly unsafe" demonstrations,
+   extended; issue 4): TRAIN samples whose projected label is far from the expert are
+   dropped as well - ``label_max_end_m``: the label's position at the horizon (8 s) is more
+   than this [m] from the expert's; ``label_max_l2_m``: its average L2 exceeds this [m].
+   Such a label is a different manoeuvre than the expert's (on NGSIM: a slower one, because
+   the safety filter's braking world rules out the human's short time gaps), and copying it
+   biases the model. Dropped samples are counted per source; val / test are never filtered,
+   so their NLL / top-1 stay comparable across runs.
 4. Augmentation of the initial state (train split only): the ego at t0 is perturbed
    (zero-mean Gaussian, longitudinal / lateral offset in the ego frame, heading, speed clamped
    at 0; low noise 1.2 m, 0.8 m, 0.1 rad, 0.1 m/s, high noise 2.5, 1.5, 0.3, 0.2) and the
    candidates are regenerated from it; the expert future stays. ``augment.copies`` = K draws
    per window are pre-computed once into the feature cache; epoch e uses draw
    ``(e + window_hash) mod K`` of each window. Val / test use the unperturbed state.
+   Optional acceleration augmentation (``accel_aug_mps2`` > 0, off by default; issue 4): on
+   the same train draws, a constant offset da ~ U(-A, A) (with probability
+   ``accel_aug_prob``) is added to the ego's current acceleration and to the acceleration of
+   every state of its 1 s history; with ``accel_aug_kinematic`` the history stays
+   consistent with it (v(tau) += da tau, position += da tau^2 / 2 along the heading, tau < 0
+   the age of the state; speed clamped at 0). The current position / speed and so the
+   candidates and the label are unchanged: only the features that see the acceleration
+   (MaxJerk, PastCoupling) move, so the network cannot read the label off the current
+   acceleration alone and learns to recover from its own acceleration in closed loop (the
+   spirit of the paper's initial-state augmentation). Its own random stream
+   ``[seed, hash(scenario), k0, draw, 0xACC]``: the pose draws stay those of a run without it.
 5. Feature cache on disk (``cache_dir``): one shard per log / NGSIM pair holding all its
    windows x draws (features float16, the GT index, projection errors). The shard key is a
    sha256 of the log's bytes (or the pair's arrays), the window / split / augmentation
@@ -115,6 +134,17 @@ class TrainConfig:
     # window list (all their cached draws kept); None = all
     max_train_windows: int | None = None
     max_val_windows: int | None = None
+    # label filter (train split only; None = off): drop samples whose projected label ends
+    # more than label_max_end_m [m] from the expert at the horizon, or whose average L2 to the
+    # expert exceeds label_max_l2_m [m]
+    label_max_end_m: float | None = None
+    label_max_l2_m: float | None = None
+    # acceleration augmentation of the train draws (0 = off): offset ~ U(-A, A) [m/s^2] on the
+    # ego's current and 1 s history accelerations, with probability accel_aug_prob per draw;
+    # accel_aug_kinematic: shift the history's speeds / positions consistently
+    accel_aug_mps2: float = 0.0
+    accel_aug_prob: float = 1.0
+    accel_aug_kinematic: bool = True
 
     @staticmethod
     def load(path: str | Path, overrides: dict | None = None) -> "TrainConfig":
@@ -136,7 +166,22 @@ class TrainConfig:
             default = getattr(TrainConfig, key, None)
             if isinstance(default, (int, float)) and not isinstance(default, bool) and not isinstance(value, (int, float)):
                 raise ConfigError(f"{path}: field '{key}': expected a number, got {value!r}")
+        for key in ("label_max_end_m", "label_max_l2_m"):
+            v = d.get(key)
+            if v is not None and (isinstance(v, bool) or not isinstance(v, (int, float)) or v <= 0):
+                raise ConfigError(f"{path}: field '{key}': expected a positive number or null, got {v!r}")
+        if "accel_aug_mps2" in d and d["accel_aug_mps2"] < 0:
+            raise ConfigError(f"{path}: field 'accel_aug_mps2': must be >= 0")
+        if "accel_aug_prob" in d and not 0.0 <= d["accel_aug_prob"] <= 1.0:
+            raise ConfigError(f"{path}: field 'accel_aug_prob': must be in [0, 1]")
         return TrainConfig(**d)
+
+    def accel_aug(self) -> dict | None:
+        """The acceleration augmentation settings, None when off."""
+        if not self.accel_aug_mps2:
+            return None
+        return {"max_mps2": float(self.accel_aug_mps2), "prob": float(self.accel_aug_prob),
+                "kinematic": bool(self.accel_aug_kinematic)}
 
     def proposal_cfg(self) -> ProposalConfig:
         kw = {k: tuple(v) if isinstance(v, list) else v for k, v in self.proposals.items()}
@@ -167,6 +212,47 @@ def perturb_ego(ego, rng: np.random.Generator, noise=AUG_NOISE["low"]):
     c, s = math.cos(ego.yaw), math.sin(ego.yaw)
     return replace(ego, x=ego.x + c * dl - s * dt_, y=ego.y + s * dl + c * dt_,
                    yaw=float(wrap_angle(ego.yaw + dy)), v=max(ego.v + dv, 0.0))
+
+
+ACCEL_STREAM = 0xACC  # extra seed word of the acceleration augmentation's random stream
+
+
+def accel_rng(seed: int, scenario_id: str, k0: int, draw: int) -> np.random.Generator:
+    """The acceleration augmentation's own stream for one window draw (independent of the
+    pose perturbation's ``[seed, hash, k0, draw]``)."""
+    return np.random.default_rng([seed, _u32(scenario_id), int(k0), int(draw), ACCEL_STREAM])
+
+
+def perturb_accel(inp: PlannerInput, rng: np.random.Generator, max_mps2: float,
+                  prob: float = 1.0, kinematic: bool = True) -> PlannerInput:
+    """The scene with the ego's current acceleration and its history's accelerations offset by
+    one da ~ U(-max_mps2, max_mps2) (applied with probability ``prob``, else unchanged).
+
+    ``kinematic``: the history stays consistent with the extra acceleration: a state of age
+    tau < 0 gets v + da tau (clamped at 0) and its position moves da tau^2 / 2 along its
+    heading. The current position and speed (so the candidates and the label) are untouched.
+    Both numbers are always drawn (u, then da), so the stream does not depend on ``prob``.
+    """
+    u, da = rng.random(), rng.uniform(-max_mps2, max_mps2)
+    if max_mps2 <= 0.0 or u >= prob:
+        return inp
+    ego = replace(inp.ego, a=float(inp.ego.a + da))
+    hist = []
+    for h in inp.ego_history:
+        if kinematic:
+            tau = float(h.t - inp.t)
+            sh = 0.5 * da * tau * tau
+            h = replace(h, v=max(float(h.v + da * tau), 0.0), x=float(h.x + sh * math.cos(h.yaw)),
+                        y=float(h.y + sh * math.sin(h.yaw)))
+        hist.append(replace(h, a=float(h.a + da)))
+    return replace(inp, ego=ego, ego_history=tuple(hist))
+
+
+def endpoint_error(prop_xy: np.ndarray, expert, idx: int) -> float:
+    """[m] distance between candidate idx's last sample (the horizon) and the expert's position
+    at the same time."""
+    T = prop_xy.shape[1]
+    return float(np.hypot(prop_xy[idx, T - 1, 0] - expert.x[T - 1], prop_xy[idx, T - 1, 1] - expert.y[T - 1]))
 
 
 def projection(prop_xy: np.ndarray, prop_yaw: np.ndarray, expert, safe: np.ndarray):
@@ -202,12 +288,14 @@ def candidates(inp: PlannerInput, pcfg: ProposalConfig, pred_cfg: PredictionConf
     return props, predicted, sres.safe
 
 
-def window_sample(demo, pcfg, fcfg, pred_cfg, safety_cfg, ego=None):
-    """Candidates, safety, GT projection and features of one (possibly perturbed) window.
-    Returns a dict, or None with a reason when no candidate is safe."""
+def window_sample(demo, pcfg, fcfg, pred_cfg, safety_cfg, ego=None, inp=None):
+    """Candidates, safety, GT projection and features of one (possibly perturbed) window:
+    ``inp`` (a perturbed scene) or ``ego`` (a perturbed ego in the demo's scene) or the demo's
+    own scene. Returns a dict; ``skip`` names the reason when no candidate is safe."""
     from driveirl.planner import _subset_proposals
 
-    inp = demo.scene if ego is None else replace(demo.scene, ego=ego)
+    if inp is None:
+        inp = demo.scene if ego is None else replace(demo.scene, ego=ego)
     props, predicted, safe = candidates(inp, pcfg, pred_cfg, safety_cfg)
     gt, d, dy = projection(props.xy, props.yaw, demo.expert, safe)
     dmin_all = float(d.min()) if d.size else float("nan")
@@ -219,7 +307,7 @@ def window_sample(demo, pcfg, fcfg, pred_cfg, safety_cfg, ego=None):
     return {"skip": None, "feats": {k: v.numpy().astype(np.float16) for k, v in feats.items()},
             "gt": int(np.searchsorted(idx, gt)), "n": props.n, "n_safe": int(idx.size),
             "l2": float(d[gt]), "l2_yaw": float(dy[gt]), "l2_all": dmin_all,
-            "accel": float(props.accel[gt])}
+            "accel": float(props.accel[gt]), "end": endpoint_error(props.xy, demo.expert, gt)}
 
 
 # ------------------------------------------------------------------------------ shards
@@ -256,27 +344,33 @@ def compute_shard(job: dict) -> dict:
         keep = set(job["keep"])
         demos = [d for d in demos if d.k0 in keep]
     noise = AUG_NOISE[job["augment"]]
+    acc = job.get("accel_aug")
     draws = int(job["draws"])
     feats: dict[str, list] = {}
     rows = []
     skipped = {"no_safe": 0}
     for d in demos:
         for j in range(draws):
+            inp = d.scene
             if job["augmented"]:
                 rng = np.random.default_rng([job["seed"], _u32(job["scenario_id"]), d.k0, j])
-                ego = perturb_ego(d.scene.ego, rng, noise)
-            else:
-                ego = None
-            r = window_sample(d, pcfg, fcfg, pred_cfg, safety_cfg, ego)
+                inp = replace(inp, ego=perturb_ego(d.scene.ego, rng, noise))
+                if acc:
+                    inp = perturb_accel(inp, accel_rng(job["seed"], job["scenario_id"], d.k0, j),
+                                        acc["max_mps2"], acc["prob"], acc["kinematic"])
+            r = window_sample(d, pcfg, fcfg, pred_cfg, safety_cfg, inp=inp)
             if r["skip"]:
                 skipped[r["skip"]] += 1
-                rows.append((d.k0, j, -1, 0, r["n"], math.nan, math.nan, r["l2_all"], math.nan))
+                rows.append((d.k0, j, -1, 0, r["n"], math.nan, math.nan, r["l2_all"], math.nan,
+                             math.nan))
                 continue
             for k, v in r["feats"].items():
                 feats.setdefault(k, []).append(v)
             rows.append((d.k0, j, r["gt"], r["n_safe"], r["n"], r["l2"], r["l2_yaw"], r["l2_all"],
-                         r["accel"]))
-    rows_a = np.array(rows, float).reshape(-1, 9)
+                         r["accel"], r["end"]))
+    # columns: k0, draw, gt (-1 = skipped), n_safe, n, l2, l2_yaw, l2_all, label accel,
+    # label endpoint error [m] (the last column is missing in shards of older versions)
+    rows_a = np.array(rows, float).reshape(-1, 10)
     tags = {d.k0: d.tags for d in demos}
     arrays = {f"feat_{k}": np.concatenate(v) for k, v in feats.items()}
     arrays["rows"] = rows_a
@@ -305,6 +399,15 @@ class Split:
     l2_yaw: np.ndarray  # (S,)
     tags: list  # per window id: tuple of tags
     n_windows: int = 0
+    end: np.ndarray | None = None  # (S,) [m] label endpoint error (NaN: not in the shard)
+    source: np.ndarray | None = None  # (S,) source name of each sample
+
+    def take(self, m: np.ndarray) -> "Split":
+        """The samples where m (bool (S,)) holds; features and window ids are shared."""
+        return Split(self.feats, self.start[m], self.count[m], self.gt[m], self.window[m],
+                     self.draw[m], self.l2[m], self.l2_yaw[m], self.tags, self.n_windows,
+                     None if self.end is None else self.end[m],
+                     None if self.source is None else self.source[m])
 
 
 def subsample_windows(split: Split, n: int | None) -> Split:
@@ -314,13 +417,45 @@ def subsample_windows(split: Split, n: int | None) -> Split:
     ids = np.unique(split.window)
     keep = set(ids[np.linspace(0, len(ids) - 1, n).round().astype(int)].tolist())
     m = np.array([w in keep for w in split.window], bool)
-    return Split(split.feats, split.start[m], split.count[m], split.gt[m], split.window[m],
-                 split.draw[m], split.l2[m], split.l2_yaw[m], split.tags, split.n_windows)
+    return split.take(m)
+
+
+def label_filter_mask(split: Split, max_end_m: float | None = None,
+                      max_l2_m: float | None = None) -> np.ndarray:
+    """bool (S,): the samples the label filter keeps (label endpoint error <= max_end_m and
+    average L2 <= max_l2_m; None = no bound)."""
+    keep = np.ones(len(split.gt), bool)
+    if max_end_m is not None:
+        end = split.end if split.end is not None else np.full(len(split.gt), np.nan)
+        if np.any(np.isnan(end)):
+            raise RuntimeError("label_max_end_m needs the label endpoint error, which these "
+                               "cached shards lack (written by an older version): delete them")
+        keep &= end <= max_end_m
+    if max_l2_m is not None:
+        keep &= split.l2 <= max_l2_m
+    return keep
+
+
+def apply_label_filter(split: Split, max_end_m: float | None = None,
+                       max_l2_m: float | None = None) -> tuple[Split, dict]:
+    """The split without the samples over the thresholds, and counts per source
+    (samples, dropped, the mean L2 / endpoint error of the kept and of all samples)."""
+    keep = label_filter_mask(split, max_end_m, max_l2_m)
+    src = split.source if split.source is not None else np.full(len(split.gt), "all")
+    out = {}
+    for s in sorted(set(src.tolist())):
+        m = src == s
+        k = m & keep
+        f = lambda a, mm: float(np.mean(a[mm])) if np.any(mm) and a is not None else float("nan")
+        out[s] = {"samples": int(m.sum()), "dropped": int((m & ~keep).sum()),
+                  "l2_all_m": f(split.l2, m), "l2_kept_m": f(split.l2, k),
+                  "end_all_m": f(split.end, m), "end_kept_m": f(split.end, k)}
+    return split.take(keep), out
 
 
 def _load_split(metas, paths, names) -> Split:
     feats = {n: [] for n in names}
-    start, count, gt, window, draw, l2, l2y, tags = [], [], [], [], [], [], [], []
+    start, count, gt, window, draw, l2, l2y, tags, end, src = [], [], [], [], [], [], [], [], [], []
     row0 = 0
     wid = 0
     for meta, p in zip(metas, paths):
@@ -347,12 +482,14 @@ def _load_split(metas, paths, names) -> Split:
             draw.append(j)
             l2.append(r[5])
             l2y.append(r[6])
+            end.append(r[9] if len(r) > 9 else math.nan)
+            src.append(meta["source"])
             r_off += ns
         row0 += r_off
     cat = {n: (np.concatenate(v) if v else np.zeros((0,) + (1, 1), np.float16)) for n, v in feats.items()}
     return Split(cat, np.array(start, np.int64), np.array(count, np.int64), np.array(gt, np.int64),
                  np.array(window, np.int64), np.array(draw, np.int64), np.array(l2, float),
-                 np.array(l2y, float), tags, wid)
+                 np.array(l2y, float), tags, wid, np.array(end, float), np.array(src, dtype=str))
 
 
 # ------------------------------------------------------------------------------ loss
@@ -510,10 +647,16 @@ def build_jobs(cfg: TrainConfig, log=print) -> tuple[list[dict], dict]:
             j.update(split=split, augmented=aug, draws=cfg.augment_copies if aug else 1,
                      augment=cfg.augment, seed=cfg.seed, proposals=common["proposals"],
                      features=common["features"])
-            key = hashlib.sha256(json.dumps(
-                {**common, "data": j["data_sha"], "stride": stride, "split": split, "aug": aug,
-                 "draws": j["draws"], "max_windows": j.get("max_windows")},
-                sort_keys=True).encode()).hexdigest()[:24]
+            kd = {**common, "data": j["data_sha"], "stride": stride, "split": split, "aug": aug,
+                  "draws": j["draws"], "max_windows": j.get("max_windows")}
+            # options added after CACHE_VERSION 1 enter the key only when on, so the shards of
+            # configs without them keep their keys
+            if aug and cfg.accel_aug():
+                j["accel_aug"] = cfg.accel_aug()
+                kd["accel_aug"] = j["accel_aug"]
+            if split == "train" and cfg.label_max_end_m is not None:
+                kd["endpoint_column"] = True  # the filter needs the label endpoint error
+            key = hashlib.sha256(json.dumps(kd, sort_keys=True).encode()).hexdigest()[:24]
             j["out"] = str(cache / f"{source}_{j['scenario_id']}_{key}.npz")
             jobs.append(j)
     return jobs, prov
@@ -626,6 +769,20 @@ def train(cfg: TrainConfig, log=print) -> dict:
         stats[f"{s}_proj_l2_frac_gt_1p5"] = float(np.mean(sp.l2 > 1.5)) if len(sp.l2) else float("nan")
         stats[f"{s}_candidates_mean"] = float(np.mean(sp.count)) if len(sp.count) else float("nan")
     log(f"data: {json.dumps({k: v for k, v in stats.items() if k != 'per_source'})}")
+    if cfg.label_max_end_m is not None or cfg.label_max_l2_m is not None:
+        splits["train"], lf = apply_label_filter(splits["train"], cfg.label_max_end_m,
+                                                 cfg.label_max_l2_m)
+        stats["label_filter"] = {"max_end_m": cfg.label_max_end_m, "max_l2_m": cfg.label_max_l2_m,
+                                 "per_source": lf}
+        stats["train_samples_kept"] = int(len(splits["train"].gt))
+        stats["train_proj_l2_kept_m"] = (float(np.mean(splits["train"].l2))
+                                         if len(splits["train"].gt) else float("nan"))
+        log(f"label filter (end > {cfg.label_max_end_m} m or L2 > {cfg.label_max_l2_m} m): "
+            + "; ".join(f"{s} dropped {v['dropped']} of {v['samples']} train samples (L2 "
+                        f"{v['l2_all_m']:.3f} -> {v['l2_kept_m']:.3f} m, end error "
+                        f"{v['end_all_m']:.3f} -> {v['end_kept_m']:.3f} m)" for s, v in lf.items()))
+    if cfg.accel_aug():
+        stats["accel_aug"] = cfg.accel_aug()
     if len(splits["train"].gt) == 0 or len(splits["val"].gt) == 0:
         raise RuntimeError("no training or validation samples (check the sources)")
 

@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 import torch
 
-from driveirl.train import (TrainConfig, focal_nll, perturb_ego, projection, scene_log_softmax,
-                            split_of, train)
+from driveirl.train import (ConfigError, Split, TrainConfig, accel_rng, apply_label_filter,
+                            endpoint_error, focal_nll, label_filter_mask, perturb_accel,
+                            perturb_ego, projection, scene_log_softmax, split_of, train)
 
 
 def test_focal_loss_hand_computed():
@@ -84,6 +85,119 @@ def test_augmentation_noise_and_clamp():
     assert np.std([o.yaw - 0.3 for o in out]) == pytest.approx(0.1, rel=0.08)
 
 
+def _synthetic_split(l2, end, source):
+    n = len(l2)
+    return Split(feats={}, start=np.arange(n) * 3, count=np.full(n, 3), gt=np.zeros(n, np.int64),
+                 window=np.arange(n) // 2, draw=np.arange(n) % 2, l2=np.asarray(l2, float),
+                 l2_yaw=np.asarray(l2, float), tags=[()] * ((n + 1) // 2), n_windows=(n + 1) // 2,
+                 end=np.asarray(end, float), source=np.asarray(source))
+
+
+def test_label_filter_drops_exactly_the_samples_over_the_threshold():
+    l2 = [0.2, 1.0, 2.5, 0.4, 3.0, 0.9]
+    end = [0.5, 5.0, 5.01, 12.0, 1.0, 4.99]
+    src = ["ngsim", "ngsim", "ngsim", "sumo_expert", "sumo_expert", "sumo_expert"]
+    sp = _synthetic_split(l2, end, src)
+    # endpoint bound 5 m: exactly 5.0 is kept, 5.01 and 12 are dropped
+    np.testing.assert_array_equal(label_filter_mask(sp, 5.0), [1, 1, 0, 0, 1, 1])
+    # average-L2 bound only
+    np.testing.assert_array_equal(label_filter_mask(sp, None, 1.0), [1, 1, 0, 1, 0, 1])
+    # both: a sample must pass both
+    np.testing.assert_array_equal(label_filter_mask(sp, 5.0, 1.0), [1, 1, 0, 0, 0, 1])
+    np.testing.assert_array_equal(label_filter_mask(sp, None, None), np.ones(6, bool))
+    kept, counts = apply_label_filter(sp, 5.0)
+    np.testing.assert_array_equal(kept.l2, [0.2, 1.0, 3.0, 0.9])
+    np.testing.assert_array_equal(kept.start, [0, 3, 12, 15])  # rows of the kept samples
+    np.testing.assert_array_equal(kept.window, [0, 0, 2, 2])
+    assert counts["ngsim"]["samples"] == 3 and counts["ngsim"]["dropped"] == 1
+    assert counts["sumo_expert"]["samples"] == 3 and counts["sumo_expert"]["dropped"] == 1
+    assert counts["ngsim"]["end_kept_m"] == pytest.approx(2.75)
+    # shards without the endpoint column cannot be filtered by it
+    old = _synthetic_split(l2, [math.nan] * 6, src)
+    with pytest.raises(RuntimeError, match="endpoint"):
+        label_filter_mask(old, 5.0)
+    assert label_filter_mask(old, None, 1.0).sum() == 4
+
+
+def test_endpoint_error_of_the_label():
+    T = 81
+    t = np.arange(T) * 0.1
+    xy = np.stack([np.stack([t * v, np.zeros(T)], -1) for v in (8.0, 10.0)])
+    expert = SimpleNamespace(x=t * 10.0 + 0.3, y=np.full(T, 0.4), yaw=np.zeros(T))
+    assert endpoint_error(xy, expert, 1) == pytest.approx(0.5)
+    assert endpoint_error(xy, expert, 0) == pytest.approx(math.hypot(16.3, 0.4))
+
+
+def test_label_filter_config_validation(tmp_path):
+    f = tmp_path / "c.yaml"
+    f.write_text("label_max_end_m: -1\n")
+    with pytest.raises(ConfigError, match="label_max_end_m"):
+        TrainConfig.load(f)
+    f.write_text("accel_aug_prob: 1.5\n")
+    with pytest.raises(ConfigError, match="accel_aug_prob"):
+        TrainConfig.load(f)
+    cfg = TrainConfig.load("driveirl/configs/train_cf_fix.yaml")
+    assert cfg.label_max_end_m == 5.0 and cfg.label_max_l2_m is None
+    assert cfg.accel_aug() == {"max_mps2": 1.0, "prob": 1.0, "kinematic": True}
+    assert cfg.out == "results/cache/driveirl_cf_fix.pt"
+    d = TrainConfig.load("driveirl/configs/train_default.yaml")  # unchanged behaviour
+    assert d.label_max_end_m is None and d.label_max_l2_m is None and d.accel_aug() is None
+
+
+def _scene_with_history():
+    from driveirl.api import EgoState, PlannerInput
+    from driveirl.data.demos import ngsim_map, route_of, ngsim_log
+    from driveirl.data.ngsim import load_pairs
+
+    pair = sorted(load_pairs(), key=lambda p: p.pair_id)[0]
+    route = route_of(ngsim_log(pair))
+    hist = tuple(EgoState(t=10.0 - 0.1 * i, x=50.0 - 6.0 * 0.1 * i, y=0.0, yaw=0.0, v=6.0,
+                          a=0.3, steering=0.0, length=4.5, width=1.9) for i in range(10, 0, -1))
+    ego = EgoState(t=10.0, x=50.0, y=0.0, yaw=0.0, v=6.0, a=0.3, steering=0.0, length=4.5,
+                   width=1.9)
+    from driveirl.api import Agents
+
+    return PlannerInput(step=100, t=10.0, ego=ego, agents=Agents.empty(0), map=ngsim_map(),
+                        route=route, ego_history=hist, agents_history=())
+
+
+def test_accel_augmentation_bounded_consistent_and_deterministic():
+    inp = _scene_with_history()
+    A = 1.0
+    offsets = []
+    for j in range(300):
+        out = perturb_accel(inp, accel_rng(0, "pair_x", 100, j), A)
+        da = out.ego.a - inp.ego.a
+        assert -A <= da <= A
+        offsets.append(da)
+        # the current pose / speed are untouched: candidates and label stay the same
+        assert (out.ego.x, out.ego.y, out.ego.v, out.ego.yaw) == (inp.ego.x, inp.ego.y, inp.ego.v, inp.ego.yaw)
+        for h0, h1 in zip(inp.ego_history, out.ego_history):
+            tau = h0.t - inp.t
+            assert h1.a - h0.a == pytest.approx(da)  # the same offset on the whole history
+            assert h1.v == pytest.approx(max(h0.v + da * tau, 0.0))  # kinematically consistent
+            assert h1.x - h0.x == pytest.approx(0.5 * da * tau ** 2)
+            assert h1.t == h0.t and h1.y == h0.y
+    offsets = np.array(offsets)
+    assert offsets.min() < -0.8 and offsets.max() > 0.8 and abs(offsets.mean()) < 0.1
+    # deterministic per seed and draw; other seeds / draws give other offsets
+    a1 = perturb_accel(inp, accel_rng(0, "pair_x", 100, 1), A)
+    a2 = perturb_accel(inp, accel_rng(0, "pair_x", 100, 1), A)
+    assert a1 == a2
+    assert perturb_accel(inp, accel_rng(1, "pair_x", 100, 1), A).ego.a != a1.ego.a
+    assert perturb_accel(inp, accel_rng(0, "pair_x", 100, 0), A).ego.a != a1.ego.a
+    # without kinematics only the accelerations move
+    k0 = perturb_accel(inp, accel_rng(0, "pair_x", 100, 1), A, kinematic=False)
+    assert k0.ego.a == a1.ego.a
+    assert all(h1.v == h0.v and h1.x == h0.x for h0, h1 in zip(inp.ego_history, k0.ego_history))
+    # prob 0 or A = 0: unchanged
+    assert perturb_accel(inp, accel_rng(0, "pair_x", 100, 1), A, prob=0.0) is inp
+    assert perturb_accel(inp, accel_rng(0, "pair_x", 100, 1), 0.0) is inp
+    # prob 0.5: about half the draws are perturbed
+    n = sum(perturb_accel(inp, accel_rng(0, "p", 100, j), A, prob=0.5) is not inp for j in range(400))
+    assert 160 < n < 240
+
+
 def _tiny(tmp_path, name):
     cfg = TrainConfig.load("driveirl/configs/train_tiny.yaml")
     return TrainConfig(**{**cfg.__dict__, "cache_dir": str(tmp_path / f"cache_{name}"),
@@ -118,3 +232,20 @@ def test_tiny_training_end_to_end(tmp_path):
     # cached shards are reused (no recomputation): same result again, fast
     r3 = train(TrainConfig(**{**cfg.__dict__, "epochs": 1}), log=lambda *a: None)
     assert r3["metrics"][0]["train_nll"] == m[0]["train_nll"]
+
+
+def test_tiny_training_with_label_filter_and_accel_augmentation(tmp_path):
+    base = _tiny(tmp_path, "fix")
+    cfg = TrainConfig(**{**base.__dict__, "label_max_end_m": 5.0, "accel_aug_mps2": 1.0,
+                         "epochs": 1})
+    r = train(cfg, log=lambda *a: None)
+    lf = r["stats"]["label_filter"]["per_source"]["ngsim"]
+    assert 0 < lf["dropped"] < lf["samples"]
+    assert lf["end_kept_m"] <= 5.0 < lf["end_all_m"]
+    assert r["stats"]["train_samples_kept"] == lf["samples"] - lf["dropped"]
+    assert r["meta"]["train_config"]["accel_aug_mps2"] == 1.0
+    # the same pose draws as without the acceleration augmentation: same labels before filtering
+    r0 = train(TrainConfig(**{**base.__dict__, "epochs": 1, "cache_dir": base.cache_dir + "_0"}),
+               log=lambda *a: None)
+    assert r0["stats"]["train_proj_l2_m"] == pytest.approx(r["stats"]["train_proj_l2_m"])
+    assert r0["stats"]["val_proj_l2_m"] == pytest.approx(r["stats"]["val_proj_l2_m"])

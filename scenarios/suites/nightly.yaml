@@ -1,6 +1,6 @@
 # The nightly stress suite: randomized variants of every scenario family for DriveIRL with and
-# without its safety filter, IDM and constant speed (516 runs, ~25,000 simulated s: an estimated
-# 35-45 min on 2 cores from the measured throughput, docs/suite.md); .github/workflows/nightly.yml runs it on a
+# without its safety filter, IDM and constant speed (516 runs, at most 33,560 simulated s: an estimated
+# 45-55 min on 2 cores from the measured throughput, docs/suite.md); .github/workflows/nightly.yml runs it on a
 # schedule and publishes the report. Compare with the previous night: --compare PREV/summary.json
 name: nightly
 seed: 2026
