@@ -360,12 +360,13 @@ def load_scenario(path: str | Path, overrides: dict | None = None, variant: int 
         except VariationError as err:
             raise ScenarioError(f"{path}: {err}") from None
         if overrides:
-            data = _deep_merge(data, overrides)
+            data = deep_merge(data, overrides)
     return parse_scenario(data, path)
 
 
-def _deep_merge(base: dict, over: dict) -> dict:
+def deep_merge(base: dict, over: dict) -> dict:
+    """``base`` with ``over`` merged in, nested mappings key by key."""
     out = dict(base)
     for k, v in over.items():
-        out[k] = _deep_merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
+        out[k] = deep_merge(out[k], v) if isinstance(v, dict) and isinstance(out.get(k), dict) else v
     return out

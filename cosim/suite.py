@@ -39,7 +39,7 @@ from typing import Callable, Iterable, Literal
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
 
-from cosim.scenario import ScenarioError, format_validation_error, load_scenario
+from cosim.scenario import ScenarioError, deep_merge, format_validation_error, load_scenario
 
 RESULTS = "results.jsonl"
 POLL_S = 0.2  # [s] scheduler poll period
@@ -126,11 +126,9 @@ def load_suite(path: str | Path) -> tuple[Suite, list[Path]]:
 
 
 def _merge(*dicts: dict) -> dict:
-    from cosim.scenario import _deep_merge
-
     out: dict = {}
     for d in dicts:
-        out = _deep_merge(out, d)
+        out = deep_merge(out, d)
     return out
 
 
@@ -364,9 +362,6 @@ def run_suite(path: str | Path, out: Path | None = None, workers: int | None = N
     log = ResultLog(results)
     state = {"done": len(runs) - len(todo), "errors": 0, "t0": time.monotonic()}
 
-    def expert_done(rec: dict) -> None:  # expert failures show up again in their runs' records
-        pass
-
     def record(rec: dict) -> None:
         log.append(rec)
         state["done"] += 1
@@ -382,7 +377,7 @@ def run_suite(path: str | Path, out: Path | None = None, workers: int | None = N
         if experts:
             if progress:
                 print(f"expert references: {len(experts)} variants", flush=True)
-            runner(experts, expert_done)
+            runner(experts, lambda rec: None)  # a failed expert fails again, visibly, in its runs
         runner(todo, record)
     finally:
         log.close()
