@@ -178,6 +178,8 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
                     expert_until_k = k + recovery_steps
                     sim.hand_to_expert()
                     driving = False
+            if driving and error is not None:  # the planner_error rule is off: the run cannot go on
+                raise RuntimeError(error)
             logged_plan = plan if status and error is None else None
             _append(rows, sim, ego, sur.agents, signals, offroad, route, s_ego, logged_plan, ms, status,
                     MODE_PLANNER if driving else MODE_EXPERT)
