@@ -133,7 +133,7 @@ def build_parser() -> argparse.ArgumentParser:
     su.add_argument("suite", help="suite YAML, e.g. scenarios/suites/smoke.yaml")
     su.add_argument("--out", help="suite folder (default results/suites/<name>)")
     su.add_argument("--workers", type=int, help="parallel runs (default: the suite's)")
-    su.add_argument("--backend", choices=("process", "ray"), default="process", help="worker processes (default) or Ray")
+    su.add_argument("--backend", choices=("local", "ray"), default="local", help="local worker processes (default) or Ray")
     su.add_argument("--address", help="Ray cluster address (with --backend ray; default: a local Ray)")
     su.add_argument("--resume", action="store_true", help="finish an interrupted suite: skip the runs already in results.jsonl")
     su.add_argument("--compare", help="a previous suite's summary.json: flag significant regressions")

@@ -1,4 +1,4 @@
-"""Typed schema of scenario YAML files (pydantic at the file boundary, unknown keys rejected).
+"""Typed schema of scenario and suite YAML files (pydantic at the file boundary, unknown keys rejected).
 
 ``load_scenario(path)`` returns a validated ``Scenario`` or raises ``ScenarioError`` whose
 message is one line naming the file, the field and what was expected.
@@ -298,6 +298,49 @@ class Scenario(_Model):
                 if target != "lead" and (target not in earlier or earlier[target].action.type not in ACTOR_ACTIONS):
                     raise ValueError(f"events.{i}.{where}.target: expected lead or the id of an earlier "
                                      f"{'/'.join(ACTOR_ACTIONS)} event, got '{target}'")
+        return self
+
+
+# ---- suites (cosim/suite.py) --------------------------------------------------------------------
+class SuitePlanner(_Model):
+    name: str = Field(description="driveirl | idm | constant_speed | expert | module:Class")
+    label: str | None = Field(None, description="name in the report (default: name); unique in the suite")
+    options: dict = {}
+
+    @property
+    def key(self) -> str:
+        return self.label or self.name
+
+
+class SuiteFamily(_Model):
+    scenario: str = Field(description="scenario file (relative to the suite file's folder or the working directory)")
+    variants: int = Field(ge=1, le=100_000)
+    overrides: dict = Field({}, description="merged into each variant (e.g. duration_s)")
+
+    @property
+    def family(self) -> str:
+        return Path(self.scenario).stem
+
+
+class Suite(_Model):
+    name: str
+    seed: int = Field(0, ge=0)
+    planners: list[SuitePlanner] = Field(min_length=1)
+    families: list[SuiteFamily] = Field(min_length=1)
+    overrides: dict = Field({}, description="merged into every scenario, before the family's overrides")
+    workers: int = Field(2, ge=1, le=512)
+    run_timeout_s: float = Field(900.0, gt=0.0, description="[s] wall time of one run")
+    keep_logs: bool = Field(True, description="keep each run's log.npz (the worst runs' reports are drawn from them)")
+    worst_reports: int = Field(5, ge=0, description="full reports (with replay) for this many worst runs per planner")
+
+    @model_validator(mode="after")
+    def _unique(self):
+        keys = [p.key for p in self.planners]
+        if len(set(keys)) != len(keys):
+            raise ValueError("planners: labels must be unique (give 'label' to planners that share a name)")
+        fams = [f.family for f in self.families]
+        if len(set(fams)) != len(fams):
+            raise ValueError("families: each scenario file once")
         return self
 
 

@@ -17,7 +17,7 @@ suite_seed=seed)``, so the runs are fixed by the suite file alone. Every run is 
    ``write`` and fsync'd, so a killed suite keeps every finished run; ``--resume`` skips the
    run ids already there;
 4. the summary and the takeover-rate report (cosim/suite_report.py) are written from the
-   records: summary.json depends only on the set of records, so 1 or N workers, the process or
+   records: summary.json depends only on the set of records, so 1 or N workers, the local processes or
    the Ray backend, and an interrupted-then-resumed suite all give the same summary.
 
 Folder layout (``--out``, default ``results/suites/<name>``): ``suite.yaml`` (the resolved suite),
@@ -37,9 +37,9 @@ from pathlib import Path
 from typing import Callable, Iterable, Literal
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import ValidationError
 
-from cosim.scenario import ScenarioError, deep_merge, format_validation_error, load_scenario
+from cosim.scenario import Suite, ScenarioError, deep_merge, format_validation_error, load_scenario
 
 RESULTS = "results.jsonl"
 POLL_S = 0.2  # [s] scheduler poll period
@@ -48,52 +48,6 @@ KILL_GRACE_S = 5.0  # [s] a timed-out worker gets this long to terminate before 
 
 class SuiteError(ValueError):
     """Bad suite input; ``str(e)`` is one line naming the file and field."""
-
-
-class _Model(BaseModel):
-    model_config = ConfigDict(extra="forbid", frozen=True)
-
-
-class SuitePlanner(_Model):
-    name: str = Field(description="driveirl | idm | constant_speed | expert | module:Class")
-    label: str | None = Field(None, description="name in the report (default: name); unique in the suite")
-    options: dict = {}
-
-    @property
-    def key(self) -> str:
-        return self.label or self.name
-
-
-class SuiteFamily(_Model):
-    scenario: str = Field(description="scenario file (relative to the suite file's folder or the working directory)")
-    variants: int = Field(ge=1, le=100_000)
-    overrides: dict = Field({}, description="merged into each variant (e.g. duration_s)")
-
-    @property
-    def family(self) -> str:
-        return Path(self.scenario).stem
-
-
-class Suite(_Model):
-    name: str
-    seed: int = Field(0, ge=0)
-    planners: list[SuitePlanner] = Field(min_length=1)
-    families: list[SuiteFamily] = Field(min_length=1)
-    overrides: dict = Field({}, description="merged into every scenario, before the family's overrides")
-    workers: int = Field(2, ge=1, le=512)
-    run_timeout_s: float = Field(900.0, gt=0.0, description="[s] wall time of one run")
-    keep_logs: bool = Field(True, description="keep each run's log.npz (the worst runs' reports are drawn from them)")
-    worst_reports: int = Field(5, ge=0, description="full reports (with replay) for this many worst runs per planner")
-
-    @model_validator(mode="after")
-    def _unique(self):
-        keys = [p.key for p in self.planners]
-        if len(set(keys)) != len(keys):
-            raise ValueError("planners: labels must be unique (give 'label' to planners that share a name)")
-        fams = [f.family for f in self.families]
-        if len(set(fams)) != len(fams):
-            raise ValueError("families: each scenario file once")
-        return self
 
 
 def load_suite(path: str | Path) -> tuple[Suite, list[Path]]:
@@ -338,7 +292,7 @@ def default_out(suite: Suite) -> Path:
 
 
 def run_suite(path: str | Path, out: Path | None = None, workers: int | None = None,
-              backend: Literal["process", "ray"] = "process", address: str | None = None,
+              backend: Literal["local", "ray"] = "local", address: str | None = None,
               resume: bool = False, previous: Path | None = None, progress: bool = True) -> dict:
     """Run (or resume) a suite and write its report; returns the summary."""
     from cosim.suite_report import load_records, summarize, write_suite_report
@@ -412,7 +366,7 @@ def throughput(records: list[dict], wall_s: float) -> float:
 
 
 def bench_suite(path: str | Path, worker_counts: Iterable[int], out: Path) -> list[dict]:
-    """Suite throughput [simulated s per wall s] for each worker count (process backend).
+    """Suite throughput [simulated s per wall s] for each worker count (local backend).
 
     The expert references are computed once, untimed, and shared; each count then runs every
     planner run of the suite from scratch (worker start-up included) into ``out/w<N>``.
