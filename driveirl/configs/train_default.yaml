@@ -1,5 +1,4 @@
-# DriveIRL training as in the paper (unfiltered safe-projected labels, pose augmentation only);
-# the shipped model adds the car-following fixes of train_cf_fix.yaml. SUMO-expert demonstrations (record them first with
+# Default DriveIRL training (issue 4): SUMO-expert demonstrations (record them first with
 # `cosim record scenarios/record/record_default.yaml`) + the vendored NGSIM I-80 pairs.
 name: driveirl_default
 seed: 0
@@ -21,4 +20,4 @@ balance: false          # upsample rare tags (appendix "Data balancing")
 cache_dir: results/cache/train_features
 workers: 2
 threads: 2
-out: results/cache/driveirl_paper_labels.pt   # the shipped model is train_cf_fix.yaml's
+out: driveirl/checkpoints/driveirl_default.pt
