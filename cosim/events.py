@@ -180,7 +180,8 @@ class _Action:
             return False
         pos = tc.vehicle.getLanePosition(EGO_ID) + ahead_m
         lane_id = f"{edge}_{lane_index}"
-        if lane_index < 0 or lane_index >= tc.edge.getLaneNumber(edge) or not (5.0 < pos < tc.lane.getLength(lane_id) - 1.0):
+        if lane_index < 0 or lane_index >= tc.edge.getLaneNumber(edge) or not _drivable(tc, lane_id) \
+                or not (5.0 < pos < tc.lane.getLength(lane_id) - 1.0):
             self.set_phase("failed", t, reason=f"no room on {lane_id} at {pos:.1f} m")
             return True
         for other in tc.lane.getLastStepVehicleIDs(lane_id):
@@ -194,6 +195,12 @@ class _Action:
         tc.vehicle.setLaneChangeMode(vid, 0)
         tc.vehicle.setSpeed(vid, max(speed, 0.0))
         return True
+
+
+def _drivable(tc, lane_id: str) -> bool:
+    """Cars may use the lane (not a sidewalk)."""
+    allowed, disallowed = tc.lane.getAllowed(lane_id), tc.lane.getDisallowed(lane_id)
+    return "passenger" not in disallowed and (not allowed or "passenger" in allowed)
 
 
 def _side_lane(tc, side: str) -> int:

@@ -139,7 +139,7 @@ def test_label_filter_config_validation(tmp_path):
     cfg = TrainConfig.load("driveirl/configs/train_cf_fix.yaml")
     assert cfg.label_max_end_m == 5.0 and cfg.label_max_l2_m is None
     assert cfg.accel_aug() == {"max_mps2": 1.0, "prob": 1.0, "kinematic": True}
-    assert cfg.out == "results/cache/driveirl_cf_fix.pt"
+    assert cfg.out == "results/cache/driveirl_cf_fix.pt"  # not the shipped model
     d = TrainConfig.load("driveirl/configs/train_default.yaml")  # unchanged behaviour
     assert d.label_max_end_m is None and d.label_max_l2_m is None and d.accel_aug() is None
 
