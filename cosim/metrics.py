@@ -352,17 +352,19 @@ def progress(log: RunLog) -> tuple[float, float]:
     return float(s[-1] - s[0]), float(route_distance(log).max())
 
 
+def _step_lengths(log: RunLog) -> np.ndarray:
+    """(T - 1,) [m] displacement of the ego centre over each step."""
+    return np.linalg.norm(np.diff(np.asarray(log.ego_xy, float), axis=0), axis=1)
+
+
 def autonomous_distance(log: RunLog) -> float:
     """Distance [m] driven over the steps the planner drove (ego_mode MODE_PLANNER at the step's start)."""
-    d = np.linalg.norm(np.diff(np.asarray(log.ego_xy, float), axis=0), axis=1)
-    return float(d[np.asarray(log.ego_mode)[:-1] == MODE_PLANNER].sum())
+    return float(_step_lengths(log)[np.asarray(log.ego_mode)[:-1] == MODE_PLANNER].sum())
 
 
 def distance_driven(log: RunLog) -> float:
     """Path length [m]: sum of the ego centre's step displacements."""
-    if log.n_steps < 2:
-        return 0.0
-    return float(np.linalg.norm(np.diff(log.ego_xy, axis=0), axis=1).sum())
+    return float(_step_lengths(log).sum())
 
 
 # ---- expert comparison --------------------------------------------------------------------

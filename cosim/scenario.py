@@ -376,6 +376,16 @@ def parse_scenario(data: dict, source: str | Path = "<scenario>") -> Scenario:
         raise ScenarioError(format_validation_error(Path(source), err)) from None
 
 
+def read_yaml(path: Path, error: type[Exception]):
+    """The parsed YAML of ``path``; ``error`` (one line naming the file) when it is missing or bad."""
+    try:
+        return yaml.safe_load(path.read_text())
+    except FileNotFoundError:
+        raise error(f"{path}: file not found") from None
+    except yaml.YAMLError as err:
+        raise error(f"{path}: not valid YAML: {str(err).splitlines()[0]}") from None
+
+
 def load_scenario(path: str | Path, overrides: dict | None = None, variant: int | None = None,
                   suite_seed: int = 0) -> Scenario:
     """Read and validate a scenario YAML.
@@ -386,12 +396,7 @@ def load_scenario(path: str | Path, overrides: dict | None = None, variant: int 
     ``overrides`` are merged into the top level last.
     """
     path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text())
-    except FileNotFoundError:
-        raise ScenarioError(f"{path}: file not found") from None
-    except yaml.YAMLError as err:
-        raise ScenarioError(f"{path}: not valid YAML: {str(err).splitlines()[0]}") from None
+    data = read_yaml(path, ScenarioError)
     if isinstance(data, dict):
         try:
             if variant is None:

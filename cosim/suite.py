@@ -39,7 +39,7 @@ from typing import Callable, Iterable, Literal
 import yaml
 from pydantic import ValidationError
 
-from cosim.scenario import Suite, ScenarioError, deep_merge, format_validation_error, load_scenario
+from cosim.scenario import ScenarioError, Suite, deep_merge, format_validation_error, load_scenario, read_yaml
 
 RESULTS = "results.jsonl"
 POLL_S = 0.2  # [s] scheduler poll period
@@ -53,12 +53,7 @@ class SuiteError(ValueError):
 def load_suite(path: str | Path) -> tuple[Suite, list[Path]]:
     """The validated suite and its scenario files (resolved, checked to load)."""
     path = Path(path)
-    try:
-        data = yaml.safe_load(path.read_text())
-    except FileNotFoundError:
-        raise SuiteError(f"{path}: file not found") from None
-    except yaml.YAMLError as err:
-        raise SuiteError(f"{path}: not valid YAML: {str(err).splitlines()[0]}") from None
+    data = read_yaml(path, SuiteError)
     if not isinstance(data, dict):
         raise SuiteError(f"{path}: expected a mapping at the top level")
     try:
@@ -129,9 +124,9 @@ def run_task(task: dict) -> dict:
         if task["kind"] == "expert":
             expert_reference(sc, cache)
             return dict(base, status="ok", error=None, wall_s=round(time.perf_counter() - t0, 3))
-        if not task["keep_logs"]:
-            sc = sc.model_copy(update={"outputs": sc.outputs.model_copy(update={"log": False})})
-        sc = sc.model_copy(update={"outputs": sc.outputs.model_copy(update={"report": False})})
+        # the report is drawn afterwards for the worst runs only, from their logs
+        outputs = {"report": False} if task["keep_logs"] else {"report": False, "log": False}
+        sc = sc.model_copy(update={"outputs": sc.outputs.model_copy(update=outputs)})
         rec = run_scenario(sc, task["planner_name"], dict(task["planner_options"]),
                            Path(task["suite_dir"]) / task["run_dir"], expert_cache=cache)
         metrics = {k: v for k, v in rec.items() if k not in METRIC_KEYS_DROPPED and not isinstance(v, (list, dict))}
