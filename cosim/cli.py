@@ -111,7 +111,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="command", required=True)
     r = sub.add_parser("run", help="run one scenario in closed loop and print its metrics")
     r.add_argument("scenario", help="scenario YAML file")
-    r.add_argument("--planner", help="driveirl | idm | constant_speed | expert | module:Class (default: the scenario's)")
+    r.add_argument("--planner", help="driveirl | idm | constant_speed | expert | expert_projection | module:Class (default: the scenario's)")
     r.add_argument("--variant", type=int, help="draw the randomizable parameters of variant N (default: their defaults)")
     r.add_argument("--seed", type=int, help="override the scenario seed")
     r.add_argument("--duration", type=float, help="override duration_s [s]")

@@ -60,7 +60,7 @@ def run_scenario(sc: Scenario, planner: str, options: dict, out_dir: Path, gui: 
         expert_log = expert_reference(sc, expert_cache)
         if sc.outputs.log:
             expert_log.save(out_dir / "expert_log.npz")
-    out: RunOutput = simulate(sc, planner, options, run_dir=out_dir, gui=gui)
+    out: RunOutput = simulate(sc, planner, options, run_dir=out_dir, gui=gui, reference=expert_log)
     # the expert is its own reference: L2 0 and progress ratio 1, as in the paper's Table 3
     metrics = compute_metrics(out.log, out.log if planner == EXPERT else expert_log)
     record = {

@@ -71,8 +71,11 @@ def _signal_state(c: str) -> str:
 
 
 def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = None,
-             run_dir: Path | None = None, gui: bool = False, socket: bool = False) -> RunOutput:
-    """Run ``sc`` once in closed loop and return its log. No files besides SUMO's own."""
+             run_dir: Path | None = None, gui: bool = False, socket: bool = False,
+             reference: RunLog | None = None) -> RunOutput:
+    """Run ``sc`` once in closed loop and return its log. No files besides SUMO's own.
+    ``reference``: the expert run, handed to planners that take one (``set_reference``: the
+    expert-projection oracle)."""
     wall0 = time.perf_counter()
     files = network_files(sc.network)
     net_map = load_net_map(str(files.net))
@@ -84,6 +87,8 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
                           net=net_map.net)
     external = planner_name != EXPERT
     planner = make_planner(planner_name, planner_options if planner_options is not None else sc.planner.options) if external else None
+    if reference is not None and hasattr(planner, "set_reference"):
+        planner.set_reference(reference.t, reference.ego_xy)
 
     dt = sc.step_s
     n_steps = int(round(sc.duration_s / dt))

@@ -1,4 +1,4 @@
-"""``driveirl`` command line: bench, train, eval-cf."""
+"""``driveirl`` command line: bench, train, eval-cf, experiment."""
 from __future__ import annotations
 
 import argparse
@@ -26,6 +26,9 @@ def build_parser() -> argparse.ArgumentParser:
     from driveirl.carfollow import add_eval_cf_parser
 
     add_eval_cf_parser(sub)
+    from driveirl.experiment import add_parser as add_experiment_parser
+
+    add_experiment_parser(sub)
     return ap
 
 
@@ -39,7 +42,7 @@ def main(argv: list[str] | None = None) -> int:
         from driveirl.train import main as train_main
 
         return train_main(args)
-    if args.command == "eval-cf":
+    if args.command in ("eval-cf", "experiment"):
         return args.func(args)
     return 2
 

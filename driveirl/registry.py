@@ -7,7 +7,7 @@ import sys
 
 from driveirl.api import Planner
 
-BUILTIN = ("driveirl", "idm", "idm_ngsim", "constant_speed")
+BUILTIN = ("driveirl", "idm", "idm_ngsim", "constant_speed", "expert_projection")
 
 # IDM calibrated on the NGSIM I-80 pairs (reference/NOTES.md, "Car-following on real human
 # data": pooled calibration, held-out spacing RMSE 3.18 m); the options given override these.
@@ -35,6 +35,9 @@ def make_planner(name: str, options: dict | None = None) -> Planner:
         elif name == "driveirl":
             from driveirl.planner import DriveIRLPlanner
             planner = DriveIRLPlanner(**options)
+        elif name == "expert_projection":
+            from driveirl.oracle import ExpertProjectionPlanner
+            planner = ExpertProjectionPlanner(**options)
         elif ":" in name:
             mod_name, _, cls_name = name.partition(":")
             if os.getcwd() not in sys.path:  # like `python -m`: the user's own modules in cwd

@@ -83,15 +83,19 @@ import yaml
 
 from driveirl.data.split import split_of
 from driveirl.api import PlannerInput
-from driveirl.features import FeatureConfig, compute_features
+from driveirl.features import FEATURE_NAMES, FeatureConfig, compute_features
 from driveirl.generation import ProposalConfig, generate
 from driveirl.geometry import wrap_angle
 from driveirl.prediction import PredictionConfig, predict
+from driveirl.proposals import ProposalSet
 from driveirl.safety import SafetyConfig, safety_filter
 
 CACHE_VERSION = 1
 AUG_NOISE = {"low": (1.2, 0.8, 0.1, 0.1), "high": (2.5, 1.5, 0.3, 0.2), "none": (0.0, 0.0, 0.0, 0.0)}
 YAW_WEIGHT = 2.5  # [m/rad] "l2 with yaw"
+LABEL_CHOICES = {"label_set": ("safe", "all"), "projection": ("l2", "l2_yaw"),
+                 "demo": ("projection", "ground_truth")}
+LABEL_DEFAULTS = {k: v[0] for k, v in LABEL_CHOICES.items()}
 AGENT_RANGE_M = 120.0  # [m] as DriveIRLPlanner.agent_range_m
 
 
@@ -145,6 +149,14 @@ class TrainConfig:
     accel_aug_mps2: float = 0.0
     accel_aug_prob: float = 1.0
     accel_aug_kinematic: bool = True
+    # the demonstration (the paper's loss ablations; defaults = the paper's base model):
+    # label_set 'safe' projects onto and normalises over the safety filter's survivors, 'all'
+    # over every candidate ("possibly unsafe demo"); projection 'l2' (average L2) or 'l2_yaw'
+    # ("demo w/ weighted yaw", L2 + 2.5 |yaw error|); demo 'projection' or 'ground_truth' (the
+    # expert's own future added to the set as the label: "GT as demo")
+    label_set: str = "safe"
+    projection: str = "l2"
+    demo: str = "projection"
 
     @staticmethod
     def load(path: str | Path, overrides: dict | None = None) -> "TrainConfig":
@@ -170,6 +182,9 @@ class TrainConfig:
             v = d.get(key)
             if v is not None and (isinstance(v, bool) or not isinstance(v, (int, float)) or v <= 0):
                 raise ConfigError(f"{path}: field '{key}': expected a positive number or null, got {v!r}")
+        for key, allowed in LABEL_CHOICES.items():
+            if key in d and d[key] not in allowed:
+                raise ConfigError(f"{path}: field '{key}': expected one of {list(allowed)}, got {d[key]!r}")
         if "accel_aug_mps2" in d and d["accel_aug_mps2"] < 0:
             raise ConfigError(f"{path}: field 'accel_aug_mps2': must be >= 0")
         if "accel_aug_prob" in d and not 0.0 <= d["accel_aug_prob"] <= 1.0:
@@ -182,6 +197,10 @@ class TrainConfig:
             return None
         return {"max_mps2": float(self.accel_aug_mps2), "prob": float(self.accel_aug_prob),
                 "kinematic": bool(self.accel_aug_kinematic)}
+
+    def label_options(self) -> dict:
+        """The demonstration options that differ from the paper's base model (enter the cache key)."""
+        return {k: getattr(self, k) for k, v in LABEL_DEFAULTS.items() if getattr(self, k) != v}
 
     def proposal_cfg(self) -> ProposalConfig:
         kw = {k: tuple(v) if isinstance(v, list) else v for k, v in self.proposals.items()}
@@ -255,8 +274,10 @@ def endpoint_error(prop_xy: np.ndarray, expert, idx: int) -> float:
     return float(np.hypot(prop_xy[idx, T - 1, 0] - expert.x[T - 1], prop_xy[idx, T - 1, 1] - expert.y[T - 1]))
 
 
-def projection(prop_xy: np.ndarray, prop_yaw: np.ndarray, expert, safe: np.ndarray):
-    """Average-L2 projection of the expert future onto the safe candidates.
+def projection(prop_xy: np.ndarray, prop_yaw: np.ndarray, expert, safe: np.ndarray,
+               metric: str = "l2"):
+    """Projection of the expert future onto the candidates where ``safe`` holds: the one with
+    the least average L2 (``metric`` 'l2') or L2 with yaw ('l2_yaw').
 
     prop_xy (P, T, 2), prop_yaw (P, T) on the relative grid 0, dt, ..; ``expert`` a Trajectory
     at the same dt with at least T samples. Returns (index or -1, L2 of every candidate (P,),
@@ -270,7 +291,27 @@ def projection(prop_xy: np.ndarray, prop_yaw: np.ndarray, expert, safe: np.ndarr
     if not np.any(safe):
         return -1, d, dy
     idx = np.flatnonzero(safe)
-    return int(idx[np.argmin(d[idx])]), d, dy
+    cost = dy if metric == "l2_yaw" else d
+    return int(idx[np.argmin(cost[idx])]), d, dy
+
+
+def expert_proposal(expert, t: np.ndarray) -> ProposalSet:
+    """The expert's future on the candidates' grid ``t`` as a one-member ProposalSet (the
+    "GT as demo" label); its profile acceleration is the mean over the horizon."""
+    T = len(t)
+    x, y = np.asarray(expert.x[:T], float), np.asarray(expert.y[:T], float)
+    if len(x) < T or abs(expert.dt - float(t[1] - t[0])) > 1e-6:
+        raise ValueError("the expert future must cover the candidates' grid at the same step")
+    s = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(x), np.diff(y)))])
+    a = np.asarray(expert.a[:T], float)
+    return ProposalSet(t=t, xy=np.stack([x, y], -1)[None], yaw=np.asarray(expert.yaw[:T], float)[None],
+                       v=np.asarray(expert.v[:T], float)[None], a=a[None], s=s[None],
+                       accel=np.array([a.mean()]), radius=np.array([np.inf]))
+
+
+def _concat_proposals(a: ProposalSet, b: ProposalSet) -> ProposalSet:
+    return ProposalSet(t=a.t, **{f: np.concatenate([getattr(a, f), getattr(b, f)])
+                                 for f in ("xy", "yaw", "v", "a", "s", "accel", "radius")})
 
 
 def candidates(inp: PlannerInput, pcfg: ProposalConfig, pred_cfg: PredictionConfig,
@@ -288,26 +329,36 @@ def candidates(inp: PlannerInput, pcfg: ProposalConfig, pred_cfg: PredictionConf
     return props, predicted, sres.safe
 
 
-def window_sample(demo, pcfg, fcfg, pred_cfg, safety_cfg, ego=None, inp=None):
+def window_sample(demo, pcfg, fcfg, pred_cfg, safety_cfg, ego=None, inp=None, label=None):
     """Candidates, safety, GT projection and features of one (possibly perturbed) window:
     ``inp`` (a perturbed scene) or ``ego`` (a perturbed ego in the demo's scene) or the demo's
-    own scene. Returns a dict; ``skip`` names the reason when no candidate is safe."""
+    own scene; ``label`` the demonstration options (``LABEL_DEFAULTS`` when None). Returns a
+    dict; ``skip`` names the reason when no candidate is in the label set. ``cand_l2`` (R, 2):
+    average L2 and L2 with yaw of every kept candidate to the expert (open-loop metrics)."""
     from driveirl.planner import _subset_proposals
 
+    label = {**LABEL_DEFAULTS, **(label or {})}
     if inp is None:
         inp = demo.scene if ego is None else replace(demo.scene, ego=ego)
     props, predicted, safe = candidates(inp, pcfg, pred_cfg, safety_cfg)
-    gt, d, dy = projection(props.xy, props.yaw, demo.expert, safe)
+    pool = np.ones(props.n, bool) if label["label_set"] == "all" else safe
+    gt, d, dy = projection(props.xy, props.yaw, demo.expert, pool, label["projection"])
     dmin_all = float(d.min()) if d.size else float("nan")
     if gt < 0:
         return {"skip": "no_safe", "n": props.n, "l2_all": dmin_all}
-    idx = np.flatnonzero(safe)
+    idx = np.flatnonzero(pool)
     sub = props if idx.size == props.n else _subset_proposals(props, idx)
+    gt_sub, cand = int(np.searchsorted(idx, gt)), np.stack([d[idx], dy[idx]], -1)
+    l2, l2y, acc, end = float(d[gt]), float(dy[gt]), float(props.accel[gt]), endpoint_error(props.xy, demo.expert, gt)
+    if label["demo"] == "ground_truth":  # the expert itself is the label, appended to the set
+        sub = _concat_proposals(sub, expert_proposal(demo.expert, props.t))
+        gt_sub, l2, l2y, end = sub.n - 1, 0.0, 0.0, 0.0
+        acc = float(sub.accel[-1])
+        cand = np.concatenate([cand, [[0.0, 0.0]]])
     feats = compute_features(sub, predicted, inp, fcfg)
     return {"skip": None, "feats": {k: v.numpy().astype(np.float16) for k, v in feats.items()},
-            "gt": int(np.searchsorted(idx, gt)), "n": props.n, "n_safe": int(idx.size),
-            "l2": float(d[gt]), "l2_yaw": float(dy[gt]), "l2_all": dmin_all,
-            "accel": float(props.accel[gt]), "end": endpoint_error(props.xy, demo.expert, gt)}
+            "gt": gt_sub, "n": props.n, "n_safe": int(sub.n), "l2": l2, "l2_yaw": l2y,
+            "l2_all": dmin_all, "accel": acc, "end": end, "cand_l2": cand.astype(np.float16)}
 
 
 # ------------------------------------------------------------------------------ shards
@@ -347,6 +398,7 @@ def compute_shard(job: dict) -> dict:
     acc = job.get("accel_aug")
     draws = int(job["draws"])
     feats: dict[str, list] = {}
+    cand_l2 = []
     rows = []
     skipped = {"no_safe": 0}
     for d in demos:
@@ -358,7 +410,7 @@ def compute_shard(job: dict) -> dict:
                 if acc:
                     inp = perturb_accel(inp, accel_rng(job["seed"], job["scenario_id"], d.k0, j),
                                         acc["max_mps2"], acc["prob"], acc["kinematic"])
-            r = window_sample(d, pcfg, fcfg, pred_cfg, safety_cfg, inp=inp)
+            r = window_sample(d, pcfg, fcfg, pred_cfg, safety_cfg, inp=inp, label=job.get("label"))
             if r["skip"]:
                 skipped[r["skip"]] += 1
                 rows.append((d.k0, j, -1, 0, r["n"], math.nan, math.nan, r["l2_all"], math.nan,
@@ -366,6 +418,7 @@ def compute_shard(job: dict) -> dict:
                 continue
             for k, v in r["feats"].items():
                 feats.setdefault(k, []).append(v)
+            cand_l2.append(r["cand_l2"])
             rows.append((d.k0, j, r["gt"], r["n_safe"], r["n"], r["l2"], r["l2_yaw"], r["l2_all"],
                          r["accel"], r["end"]))
     # columns: k0, draw, gt (-1 = skipped), n_safe, n, l2, l2_yaw, l2_all, label accel,
@@ -374,6 +427,7 @@ def compute_shard(job: dict) -> dict:
     tags = {d.k0: d.tags for d in demos}
     arrays = {f"feat_{k}": np.concatenate(v) for k, v in feats.items()}
     arrays["rows"] = rows_a
+    arrays["cand_l2"] = np.concatenate(cand_l2) if cand_l2 else np.zeros((0, 2), np.float16)
     tmp = out.with_name(out.stem + ".tmp.npz")
     out.parent.mkdir(parents=True, exist_ok=True)
     np.savez(tmp, **arrays)
@@ -401,13 +455,14 @@ class Split:
     n_windows: int = 0
     end: np.ndarray | None = None  # (S,) [m] label endpoint error (NaN: not in the shard)
     source: np.ndarray | None = None  # (S,) source name of each sample
+    cand_l2: np.ndarray | None = None  # (R, 2) [m] each candidate's L2 / L2 with yaw to the expert (NaN: not in the shard)
 
     def take(self, m: np.ndarray) -> "Split":
         """The samples where m (bool (S,)) holds; features and window ids are shared."""
         return Split(self.feats, self.start[m], self.count[m], self.gt[m], self.window[m],
                      self.draw[m], self.l2[m], self.l2_yaw[m], self.tags, self.n_windows,
                      None if self.end is None else self.end[m],
-                     None if self.source is None else self.source[m])
+                     None if self.source is None else self.source[m], self.cand_l2)
 
 
 def subsample_windows(split: Split, n: int | None) -> Split:
@@ -455,6 +510,7 @@ def apply_label_filter(split: Split, max_end_m: float | None = None,
 
 def _load_split(metas, paths, names) -> Split:
     feats = {n: [] for n in names}
+    cand_l2 = []
     start, count, gt, window, draw, l2, l2y, tags, end, src = [], [], [], [], [], [], [], [], [], []
     row0 = 0
     wid = 0
@@ -462,6 +518,9 @@ def _load_split(metas, paths, names) -> Split:
         with np.load(p) as z:
             rows = z["rows"]
             arr = {n: z[f"feat_{n}"] for n in names} if len(rows) and np.any(rows[:, 2] >= 0) else None
+            if arr is not None:
+                n_rows = len(arr[names[0]])
+                cand_l2.append(z["cand_l2"] if "cand_l2" in z.files else np.full((n_rows, 2), np.nan, np.float16))
         if arr is not None:
             for n in names:
                 feats[n].append(arr[n])
@@ -489,7 +548,8 @@ def _load_split(metas, paths, names) -> Split:
     cat = {n: (np.concatenate(v) if v else np.zeros((0,) + (1, 1), np.float16)) for n, v in feats.items()}
     return Split(cat, np.array(start, np.int64), np.array(count, np.int64), np.array(gt, np.int64),
                  np.array(window, np.int64), np.array(draw, np.int64), np.array(l2, float),
-                 np.array(l2y, float), tags, wid, np.array(end, float), np.array(src, dtype=str))
+                 np.array(l2y, float), tags, wid, np.array(end, float), np.array(src, dtype=str),
+                 np.concatenate(cand_l2).astype(float) if cand_l2 else np.zeros((0, 2)))
 
 
 # ------------------------------------------------------------------------------ loss
@@ -521,10 +581,16 @@ def _batch(split: Split, idx: np.ndarray, names):
     return feats, scene, gt
 
 
-def evaluate(model, split: Split, names, gamma: float, batch_size: int = 256) -> dict:
+def evaluate(model, split: Split, names, gamma: float, batch_size: int = 256,
+             per_tag: bool = False) -> dict:
+    """NLL, focal loss and top-1 of a split; ``ol_l2_m`` / ``ol_l2_yaw``: the open-loop average
+    L2 (and with yaw) of the chosen (argmax) candidate to the expert future over the horizon
+    (NaN when the shards predate the per-candidate column); with ``per_tag`` also
+    ``ol_l2_yaw_by_tag`` {tag: [mean, samples]}."""
     model.eval()
     n = len(split.gt)
     nll = foc = top1 = 0.0
+    chosen = np.zeros(n, np.int64)
     with torch.no_grad():
         for b0 in range(0, n, batch_size):
             idx = np.arange(b0, min(b0 + batch_size, n))
@@ -534,8 +600,20 @@ def evaluate(model, split: Split, names, gamma: float, batch_size: int = 256) ->
             nll += float(-lg.sum())
             foc += float(focal_nll(lg, gamma).sum())
             top1 += float((logp.argmax(1) == gt).sum())
-    n = max(n, 1)
-    return {"nll": nll / n, "focal": foc / n, "top1": top1 / n}
+            chosen[idx] = logp.argmax(1).numpy()
+    out = {"nll": nll / max(n, 1), "focal": foc / max(n, 1), "top1": top1 / max(n, 1)}
+    if split.cand_l2 is not None and n:
+        ol = split.cand_l2[split.start + chosen]  # (S, 2)
+        out["ol_l2_m"], out["ol_l2_yaw"] = (float(np.mean(ol[:, 0])), float(np.mean(ol[:, 1])))
+        if per_tag:
+            from driveirl.data.demos import TAGS
+
+            tags = [split.tags[w] for w in split.window]
+            out["ol_l2_yaw_by_tag"] = {"all": [out["ol_l2_yaw"], n]}
+            for t in TAGS:
+                m = np.array([t in tg for tg in tags], bool)
+                out["ol_l2_yaw_by_tag"][t] = [float(np.mean(ol[m, 1])) if m.any() else float("nan"), int(m.sum())]
+    return out
 
 
 # ------------------------------------------------------------------------------ progress
@@ -582,7 +660,10 @@ def build_jobs(cfg: TrainConfig, log=print) -> tuple[list[dict], dict]:
     """One job per log / pair and split, with its cache path; and the data provenance."""
     from driveirl.data.demos import window_starts, ngsim_log
 
-    pcfg, fcfg = cfg.proposal_cfg(), cfg.feature_cfg()
+    pcfg = cfg.proposal_cfg()
+    # the cache always holds every feature: the feature ablations ("No TTC", ..) share the
+    # base model's shards and the network reads only its enabled features
+    fcfg = replace(cfg.feature_cfg(), enabled=FEATURE_NAMES)
     common = {"proposals": _cfg_dict(pcfg), "features": fcfg.to_dict(),
               "prediction": _cfg_dict(PredictionConfig()), "safety": _cfg_dict(SafetyConfig()),
               "augment": cfg.augment, "copies": cfg.augment_copies, "seed": cfg.seed,
@@ -649,6 +730,9 @@ def build_jobs(cfg: TrainConfig, log=print) -> tuple[list[dict], dict]:
                      features=common["features"])
             kd = {**common, "data": j["data_sha"], "stride": stride, "split": split, "aug": aug,
                   "draws": j["draws"], "max_windows": j.get("max_windows")}
+            if not aug:  # unperturbed shards (val / test) are shared by every augmentation setting
+                for k in ("augment", "copies", "seed"):
+                    kd.pop(k)
             # options added after CACHE_VERSION 1 enter the key only when on, so the shards of
             # configs without them keep their keys
             if aug and cfg.accel_aug():
@@ -656,6 +740,8 @@ def build_jobs(cfg: TrainConfig, log=print) -> tuple[list[dict], dict]:
                 kd["accel_aug"] = j["accel_aug"]
             if split == "train" and cfg.label_max_end_m is not None:
                 kd["endpoint_column"] = True  # the filter needs the label endpoint error
+            if split == "train" and cfg.label_options():  # val / test keep the base label
+                j["label"] = kd["label"] = cfg.label_options()
             key = hashlib.sha256(json.dumps(kd, sort_keys=True).encode()).hexdigest()[:24]
             j["out"] = str(cache / f"{source}_{j['scenario_id']}_{key}.npz")
             jobs.append(j)
@@ -841,7 +927,7 @@ def train(cfg: TrainConfig, log=print) -> dict:
         log(f"epoch {epoch + 1}: train nll {row['train_nll']:.4f} top1 {row['train_top1']:.3f} | "
             f"val nll {row['val_nll']:.4f} focal {row['val_focal']:.4f} top1 {row['val_top1']:.3f}")
     timings["epochs_s"] = round(time.perf_counter() - t_train, 1)
-    test = evaluate(model, splits["test"], names, cfg.focal_gamma) if len(splits["test"].gt) else {}
+    test = evaluate(model, splits["test"], names, cfg.focal_gamma, per_tag=True) if len(splits["test"].gt) else {}
     timings["total_s"] = round(time.perf_counter() - t_all, 1)
     table = _table(rows)
     log(table)
@@ -866,7 +952,10 @@ def train(cfg: TrainConfig, log=print) -> dict:
                        "time_utc": time.strftime("%Y-%m-%dT%H:%M:%SZ", time.gmtime()),
                        "python": sys.version.split()[0], "torch": str(torch.__version__),
                        "numpy": str(np.__version__)},
-        "loss": f"focal max-ent NLL, gamma {cfg.focal_gamma}, softmax per scene over its safe candidates",
+        "loss": (f"focal max-ent NLL, gamma {cfg.focal_gamma}, softmax per scene over its "
+                 f"{'candidates' if cfg.label_set == 'all' else 'safe candidates'}, label: "
+                 + ("the expert's own future" if cfg.demo == "ground_truth" else
+                    f"projection by {'L2 with yaw' if cfg.projection == 'l2_yaw' else 'average L2'}")),
     }
     if cfg.note:
         meta["note"] = cfg.note

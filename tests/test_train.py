@@ -249,3 +249,93 @@ def test_tiny_training_with_label_filter_and_accel_augmentation(tmp_path):
                log=lambda *a: None)
     assert r0["stats"]["train_proj_l2_m"] == pytest.approx(r["stats"]["train_proj_l2_m"])
     assert r0["stats"]["val_proj_l2_m"] == pytest.approx(r["stats"]["val_proj_l2_m"])
+
+
+def test_projection_by_l2_with_yaw_prefers_the_aligned_candidate():
+    T = 81
+    t = np.arange(T) * 0.1
+    xy = np.stack([np.stack([t * 10.0, np.zeros(T)], -1), np.stack([t * 10.0 + 0.3, np.zeros(T)], -1)])
+    yaw = np.stack([np.full(T, 0.2), np.zeros(T)])  # candidate 0: on the expert's path, yawed 0.2 rad
+    expert = SimpleNamespace(x=t * 10.0, y=np.zeros(T), yaw=np.zeros(T))
+    gt, d, dy = projection(xy, yaw, expert, np.ones(2, bool))
+    assert gt == 0  # average L2: 0 vs 0.3 m
+    gt_yaw, _, _ = projection(xy, yaw, expert, np.ones(2, bool), metric="l2_yaw")
+    assert gt_yaw == 1  # with yaw: 0 + 2.5 * 0.2 = 0.5 vs 0.3 m
+    np.testing.assert_allclose(dy, [0.5, 0.3])
+
+
+def test_expert_proposal_is_the_expert_on_the_candidates_grid():
+    from driveirl.api import Trajectory
+    from driveirl.train import expert_proposal
+
+    t = np.arange(101) * 0.1
+    ex = Trajectory(t=100.0 + t, x=3.0 + 10.0 * t, y=np.full(101, -2.0), yaw=np.zeros(101),
+                    v=np.full(101, 10.0), a=np.full(101, 0.5))
+    p = expert_proposal(ex, t[:81])
+    assert p.n == 1 and p.xy.shape == (1, 81, 2)
+    np.testing.assert_allclose(p.xy[0, :, 0], 3.0 + 10.0 * t[:81])
+    np.testing.assert_allclose(p.s[0, -1], 80.0)  # 8 s at 10 m/s
+    assert p.accel[0] == pytest.approx(0.5) and np.isinf(p.radius[0])
+    with pytest.raises(ValueError):
+        expert_proposal(ex, np.arange(81) * 0.2)  # another step
+
+
+def test_label_options_validated_and_in_the_train_cache_key_only(tmp_path):
+    from driveirl.train import build_jobs
+
+    p = tmp_path / "c.yaml"
+    p.write_text("demo: expert_itself\n")
+    with pytest.raises(ConfigError, match=r"c.yaml: field 'demo': expected one of"):
+        TrainConfig.load(p)
+    base = _tiny(tmp_path, "keys")
+    keys = lambda cfg: {(j["scenario_id"], j["split"]): j["out"] for j in build_jobs(cfg, log=lambda *a: None)[0]}
+    k0 = keys(base)
+    for change in ({"demo": "ground_truth"}, {"label_set": "all"}, {"projection": "l2_yaw"},
+                   {"augment": "high"}, {"augment": "none"}):
+        k1 = keys(TrainConfig(**{**base.__dict__, **change}))
+        for sid, split in k0:
+            same = k0[sid, split] == k1[sid, split]
+            assert same == (split != "train"), (change, split)  # val / test shards are shared
+    # a feature ablation reads the base shards (the cache holds every feature)
+    k2 = keys(TrainConfig(**{**base.__dict__, "features": {"enabled": ["ttc", "acc_info"]}}))
+    assert k2 == k0
+
+
+def test_open_loop_l2_of_the_chosen_candidate():
+    from driveirl.train import evaluate
+
+    class Fixed(torch.nn.Module):  # reward = the 'r' feature: the argmax is known
+        def forward(self, feats):
+            return feats["r"][:, 0, 0]
+
+    # two samples of 3 candidates; the model picks candidate 2 of sample 0 and 0 of sample 1
+    r = np.array([0.0, 1.0, 2.0, 5.0, 1.0, 0.0], np.float16).reshape(6, 1, 1)
+    cand = np.array([[1, 1.5], [2, 2.5], [3, 3.5], [4, 4.5], [5, 5.5], [6, 6.5]], float)
+    sp = Split(feats={"r": r}, start=np.array([0, 3]), count=np.array([3, 3]), gt=np.array([2, 1]),
+               window=np.array([0, 1]), draw=np.zeros(2, np.int64), l2=np.zeros(2), l2_yaw=np.zeros(2),
+               tags=[("straight", "close"), ("straight",)], n_windows=2, cand_l2=cand)
+    out = evaluate(Fixed(), sp, ["r"], gamma=2.0, per_tag=True)
+    assert out["top1"] == 0.5
+    assert out["ol_l2_m"] == pytest.approx((3 + 4) / 2) and out["ol_l2_yaw"] == pytest.approx((3.5 + 4.5) / 2)
+    assert out["ol_l2_yaw_by_tag"]["close"] == [pytest.approx(3.5), 1]
+    assert out["ol_l2_yaw_by_tag"]["straight"] == [pytest.approx(4.0), 2]
+    assert out["ol_l2_yaw_by_tag"]["right"][1] == 0
+
+
+def test_tiny_training_with_the_loss_ablations(tmp_path):
+    base = _tiny(tmp_path, "loss")
+    r0 = train(TrainConfig(**{**base.__dict__, "epochs": 1}), log=lambda *a: None)
+    gt = train(TrainConfig(**{**base.__dict__, "epochs": 1, "demo": "ground_truth"}), log=lambda *a: None)
+    unsafe = train(TrainConfig(**{**base.__dict__, "epochs": 1, "label_set": "all"}), log=lambda *a: None)
+    # GT as demo: the label is the expert itself, appended to the safe set
+    assert gt["stats"]["train_proj_l2_m"] == 0.0
+    assert gt["stats"]["train_candidates_mean"] == pytest.approx(r0["stats"]["train_candidates_mean"] + 1)
+    # possibly unsafe demo: every candidate enters, so the label is at least as close
+    assert unsafe["stats"]["train_candidates_mean"] > r0["stats"]["train_candidates_mean"]
+    assert unsafe["stats"]["train_proj_l2_m"] < r0["stats"]["train_proj_l2_m"]
+    # val is never modified: the same samples and labels for every variant
+    for r in (gt, unsafe):
+        assert r["stats"]["val_samples"] == r0["stats"]["val_samples"]
+        assert r["stats"]["val_proj_l2_m"] == pytest.approx(r0["stats"]["val_proj_l2_m"])
+    assert "expert's own future" in gt["meta"]["loss"]
+    assert np.isfinite(r0["test"]["ol_l2_yaw"])
