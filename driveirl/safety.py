@@ -31,6 +31,13 @@ Check 2 (ours, a collision backstop for what a track-ahead test does not see: cr
 pedestrians, side impacts). No oriented-box overlap between the modified ego and any road user
 of that world at any time step.
 
+A stopped ego is not at fault (ours, as nuPlan's at-fault rules): the time steps at which the
+modified ego is at most ``stopped_speed`` (0.05 m/s) fast are left out of both checks. A
+pedestrian walking past 1 m in front of a car waiting at a crosswalk, or a car merging into a
+standing ego, is not something the ego can avoid by braking; counting it rejected every
+proposal, stopping included, exactly while the ego waited (takeovers for "no safe proposal" at
+crosswalks). Approaching too close is still caught: the gap shrinks while the ego moves.
+
 Followers are left out of both checks: a vehicle or cyclist that at t = 0 is behind the ego
 (centre behind the ego's centre), laterally overlapping it and heading the same way (within
 45 deg). In the braking world a close follower may run into (and through) the braking ego;
@@ -40,8 +47,8 @@ proposal exactly when braking is needed.
 ``min_gap`` is searched within ``gap_range`` (5 m) of the front bumper only (inf beyond): the
 decision needs gaps below 1.5 m, and a short range keeps the check cheap.
 
-Violation [m] = max(0, min_gap - smallest gap) + ``collision_weight`` [m/s] x seconds of box
-overlap; 0 exactly when safe. Fallback when nothing passes: the proposal with the least
+Violation [m] = max(0, min_gap - max(smallest gap, 0)) + ``collision_weight`` [m/s] x seconds from the
+first box overlap to the end of the horizon; 0 exactly when safe. Fallback when nothing passes: the proposal with the least
 violation, ties broken by the hardest commanded braking, then by index.
 
 Vectorised over P x T x N without Python loops: (t, n) pairs are pre-tested conservatively
@@ -72,12 +79,13 @@ class SafetyConfig:
     collision_weight: float = 1.5  # [m/s] violation per second of box overlap
     ignore_followers: bool = True  # do not count a follower running into the ego (check 2)
     follower_yaw: float = np.pi / 4  # [rad] heading difference for a follower
+    stopped_speed: float = 0.05  # [m/s] time steps with the modified ego at most this fast are not checked
 
 
 @dataclass(frozen=True)
 class SafetyResult:
     safe: np.ndarray  # (P,) bool, passed both checks
-    min_gap: np.ndarray  # (P,) [m] smallest gap to the track ahead (inf: none within gap_range)
+    min_gap: np.ndarray  # (P,) [m] smallest gap to the track ahead while the ego moves (inf: none within gap_range)
     violation: np.ndarray  # (P,) [m] how much the checks were violated, 0 when safe
     collision: np.ndarray  # (P,) bool, box overlap somewhere on the horizon (check 2)
     modified: ProposalSet | None = None  # the modified (follow 1 s, then brake) trajectories
@@ -266,14 +274,20 @@ def safety_filter(
     # Check 1: distance to the track ahead
     ah = track_ahead(mod.xy, mod.yaw, ego_length, ego_width, checked,
                      lateral_margin=cfg.lateral_margin, max_range=cfg.gap_range, pre=pre)
-    min_gap = ah.gap.min(axis=1) if T else np.full(P, np.inf)
-    gap_violation = np.maximum(cfg.min_gap - min_gap, 0.0)
+    moving = mod.v > cfg.stopped_speed  # (P, T): a standing ego is not at fault
+    min_gap = np.where(moving, ah.gap, np.inf).min(axis=1) if T else np.full(P, np.inf)
+    # at most min_gap: how deep a proposal runs into the box ahead is the overlap term's business
+    # (a negative gap rewarded driving through an obstacle over stopping in it)
+    gap_violation = np.maximum(cfg.min_gap - np.maximum(min_gap, 0.0), 0.0)
 
     # Check 2: box overlap
-    hit = box_overlaps(mod.xy, mod.yaw, ego_length, ego_width, checked, pre=pre)
+    hit = box_overlaps(mod.xy, mod.yaw, ego_length, ego_width, checked, pre=pre) & moving
     dt = float(proposals.t[1] - proposals.t[0]) if T > 1 else 0.0
     collision = hit.any(axis=1)
-    violation = gap_violation + cfg.collision_weight * hit.sum(axis=1) * dt
+    # overlap counts from the first contact to the end of the horizon: an earlier contact is
+    # worse, and driving through an obstacle (a short overlap) is no better than stopping in it
+    first = np.where(collision, hit.argmax(axis=1), T)
+    violation = gap_violation + cfg.collision_weight * (T - first) * dt
     violation = np.where(collision & (violation <= 0.0), 1e-6, violation)
     safe = (gap_violation <= 0.0) & ~collision
     return SafetyResult(safe=safe, min_gap=min_gap, violation=np.where(safe, 0.0, violation),

@@ -177,6 +177,11 @@ def test_scene_at_round_trip():
     sg = inp.map.signals[0]
     assert sg.state == "r" and sg.tls_id == "tl_a" and sg.route_s == pytest.approx(400.0)
     np.testing.assert_allclose(sg.stop_xy, [log.route_xy[0, 0] + 400.0, 0.0], atol=1e-9)
+    # with the route's heading, as the harness gives it: a red line is an obstacle in training too
+    assert sg.yaw == pytest.approx(0.0)
+    from driveirl.prediction import with_stop_lines
+
+    assert len(with_stop_lines(inp.agents, inp.map, inp.ego).ids) == len(inp.agents.ids) + 1
     np.testing.assert_array_equal(inp.route.centerline, log.route_xy)
     assert inp.route.lane_ids == tuple(log.route_lane_ids)
     # early steps: history clipped at the start of the log

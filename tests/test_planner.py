@@ -72,14 +72,14 @@ def test_safety_filter_off_makes_all_eligible():
 
 
 def test_fallback_when_nothing_is_safe():
-    inp, m, r = scene([(50.0 + 2.4 + 1.0 + 2.25, 0.0, 0.0)], ego_v=0.0)  # 1 m in front
+    inp, m, r = scene([(50.0 + 2.4 + 3.0 + 2.25, 0.0, 0.0)], ego_v=10.0)  # 3 m ahead at 10 m/s
     pl = DriveIRLPlanner(scorer=fastest)
     pl.reset(m, r)
     res = pl.plan(inp)
     assert res.status == PlanStatus.SAFETY_FALLBACK
     assert not res.safe_mask.any() and np.all(np.isneginf(res.scores))
-    assert res.info["chosen_accel"] == -5.0
-    assert np.all(res.trajectory.v == 0.0)
+    assert res.info["chosen_accel"] == -5.0  # the least violation: the hardest braking
+    assert res.trajectory.v[-1] == 0.0 and np.all(np.diff(res.trajectory.v) <= 0.0)
 
 
 def test_no_route_gives_emergency_stop():

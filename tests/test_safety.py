@@ -83,7 +83,7 @@ def test_braking_world():
 
 # --------------------------------------------------------------------------- check 1
 
-@pytest.mark.parametrize("v0", [0.0, 10.0, 15.6])
+@pytest.mark.parametrize("v0", [0.5, 10.0, 15.6])
 def test_gap_14_rejected_16_kept_stationary_lead(v0):
     p = proposals(v0, [0.0])
     stop = stop_distance(v0) if v0 > 0 else 0.0
@@ -119,6 +119,33 @@ def test_adjacent_lane_lead_does_not_matter():
 
 
 # --------------------------------------------------------------------------- check 2
+
+def test_a_standing_ego_is_not_at_fault():
+    t = proposals(0.0, [0.0]).t
+    # standing 1.0 m behind a stopped car: standing still is safe, driving off is not
+    p = proposals(0.0, [0.0, 1.0])
+    lead = stationary(EGO_L / 2 + 1.0 + 2.0, 0.0, t)
+    res = safety_filter(p, lead, EGO_L, EGO_W)
+    assert res.safe[0] and not res.safe[1]
+    assert res.min_gap[0] == np.inf and res.min_gap[1] < 1.0
+    # a pedestrian walking across 1.0 m in front of the standing ego (and one walking into
+    # its side): not the ego's doing; the old rule rejected every proposal, stopping included
+    ped_xy = np.stack([np.full_like(t, EGO_L / 2 + 1.0 + 0.25), -1.5 + 1.5 * t], 1)  # y = 0 at 1 s
+    ped = agents_track(ped_xy, np.pi / 2, 1.5, length=0.5, width=0.6, kind=AgentKind.PEDESTRIAN, t=t)
+    res = safety_filter(p, ped, EGO_L, EGO_W)
+    assert res.safe[0] and not res.safe[1]
+    side = agents_track(np.stack([np.zeros_like(t), -6.0 + 1.5 * t], 1), np.pi / 2, 1.5, length=0.5,
+                        width=0.6, kind=AgentKind.PEDESTRIAN, t=t)
+    assert box_overlaps(p.xy, p.yaw, EGO_L, EGO_W, side)[0].any()
+    assert safety_filter(p, side, EGO_L, EGO_W).safe[0]
+    # the same standing check with stopped_speed < 0 (every step checked) rejects it
+    strict = SafetyConfig(stopped_speed=-1.0)
+    assert not safety_filter(p, ped, EGO_L, EGO_W, strict).safe[0]
+    # but braking into the lead is still caught: the gap shrinks while moving
+    moving = proposals(3.0, [-5.0])
+    lead = stationary(0.9 + EGO_L / 2 + 1.0 + 2.0, 0.0, moving.t)  # stop distance 0.9 m, gap 1.0 m
+    assert not safety_filter(moving, lead, EGO_L, EGO_W).safe[0]
+
 
 def test_box_check_catches_crossing_pedestrian():
     p = proposals(10.0, [0.0, -5.0])
@@ -167,10 +194,11 @@ def test_invalid_agents_ignored():
 
 def test_fallback_least_violation_then_hardest_braking():
     p = proposals(0.0, [-5.0, -4.0, -2.0, 0.0, 1.0])
-    # a stopped car 1.0 m ahead of the stopped ego's front bumper: every proposal violates by
-    # 0.5 m at t = 0; those that stay put violate no more, the accelerating one drives into it
+    # a stopped car 1.0 m ahead of the stopped ego's front bumper, every step checked (a
+    # standing ego is normally not at fault): every proposal violates by 0.5 m at t = 0; those
+    # that stay put violate no more, the accelerating one drives into it
     lead = stationary(EGO_L / 2 + 1.0 + 2.0, 0.0, p.t)
-    res = safety_filter(p, lead, EGO_L, EGO_W)
+    res = safety_filter(p, lead, EGO_L, EGO_W, SafetyConfig(stopped_speed=-1.0))
     assert not res.safe.any()
     np.testing.assert_allclose(res.violation[:4], 0.5)
     assert res.violation[4] > 0.5 and res.collision[4]

@@ -45,7 +45,7 @@ import numpy as np
 
 from driveirl.api import (AgentKind, Agents, EgoState, Lane, MapContext, PlannerInput, Route,
                           Signal, Trajectory)
-from driveirl.geometry import wrap_angle
+from driveirl.geometry import interpolate_polyline, wrap_angle
 from driveirl.runlog import MODE_EXPERT, RunLog
 
 SOURCES = ("sumo_expert", "ngsim")
@@ -113,9 +113,11 @@ def signals_at(log: RunLog, k: int, route: Route) -> tuple[Signal, ...]:
     for s, st, tls in zip(log.signal_route_s[k], log.signal_state[k], log.signal_tls[k]):
         if not np.isfinite(s) or not str(st):
             continue
-        xy = np.array([np.interp(s, route.s, route.centerline[:, 0]),
-                       np.interp(s, route.s, route.centerline[:, 1])])
-        out.append(Signal(tls_id=str(tls), stop_xy=xy, state=str(st), route_s=float(s)))
+        # the route's heading at the line, as the harness gives it (cosim/runner.py): without
+        # it the prediction drops the line, so red lights were no obstacle in training
+        xy, yaw = interpolate_polyline(route.centerline, route.s, np.array(float(s)))
+        out.append(Signal(tls_id=str(tls), stop_xy=np.asarray(xy, float), state=str(st), route_s=float(s),
+                          yaw=float(yaw)))
     return tuple(out)
 
 
