@@ -121,3 +121,14 @@ def test_cut_in_runs_the_shipped_driveirl_deterministically(tmp_path, recwarn):
     assert a["planner_info"]["untrained"] is False and a.get("checkpoint_sha256")
     keep = lambda r: {k: v for k, v in r.items() if k != "versions"}
     assert json.dumps(keep(a), sort_keys=True) == json.dumps(keep(b), sort_keys=True)
+
+
+def test_ego_is_never_inserted_into_another_car(tmp_path):
+    # this variant once put the ego 2.3 m into a car waiting on a driveway lane (a collision at
+    # t = 0 for every planner, the expert included): the ego's footprint is now cleared on all lanes
+    from cosim.metrics import collisions
+
+    sc = load_scenario("scenarios/start_from_stop.yaml", {"duration_s": 1.0, "outputs": {"replay": False}},
+                       variant=0, suite_seed=4242)
+    out = simulate(sc, "expert", run_dir=tmp_path)
+    assert collisions(out.log).first_step is None

@@ -17,6 +17,7 @@ import numpy as np
 from cosim.scenario import Scenario
 from cosim.sumo.convert import angle_to_yaw, centre_to_front, front_to_centre, yaw_to_angle
 from driveirl.api import AgentKind, Agents, EgoState
+from driveirl.geometry import box_corners, boxes_overlap
 
 EGO_ID = "ego"
 SENSE_RADIUS_M = 100.0  # [m] vehicles read around the ego
@@ -228,6 +229,7 @@ class SumoSim:
         start = np.array(tc.simulation.convert2D(edges[0], pos_m, lane))
         back = start - np.array(tc.simulation.convert2D(edges[0], max(pos_m - 1.0, 0.0), lane))
         back = back / max(np.hypot(*back), 1e-9)  # unit heading of the lane at the start
+        self._clear_footprint(start, back)
         for attempt in range(INSERT_ATTEMPTS):
             grow = 1.0 + min(attempt, 4)
             behind = 30.0 * grow + 3.0 * speed_mps * (grow - 1.0)
@@ -254,6 +256,23 @@ class SumoSim:
                 return
             tc.vehicle.remove(EGO_ID)  # still waiting to be inserted: withdraw, clear more, retry
         raise RuntimeError(f"SUMO could not insert the ego on lane {lane_id} at {pos_m} m ({INSERT_ATTEMPTS} attempts)")
+
+    def _clear_footprint(self, front: np.ndarray, heading: np.ndarray, margin_m: float = 1.0) -> None:
+        """Remove the vehicles of any lane (a junction's crossing lanes, a driveway) whose box
+        comes within ``margin_m`` of the ego's box at its start: SUMO checks only the ego's own
+        lane, and an ego inserted into another car is a collision at t = 0 that no planner made."""
+        tc, ego = self.tc, self.sc.ego
+        centre = front - heading * ego.length_m / 2.0
+        ego_yaw = float(np.arctan2(heading[1], heading[0]))
+        for vid in tc.vehicle.getIDList():
+            if vid == EGO_ID:
+                continue
+            length, width = tc.vehicle.getLength(vid), tc.vehicle.getWidth(vid)
+            yaw = angle_to_yaw(tc.vehicle.getAngle(vid))
+            c = front_to_centre(np.asarray(tc.vehicle.getPosition(vid)), yaw, length)
+            mine = box_corners(centre, ego_yaw, ego.length_m + 2 * margin_m, ego.width_m + 2 * margin_m)
+            if bool(boxes_overlap(mine, box_corners(c, yaw, length, width))):
+                tc.vehicle.remove(vid)
 
     def move_ego(self, state: EgoState) -> None:
         """Place the externally driven ego for the next step (moveToXY + its speed, so that
