@@ -77,3 +77,22 @@ def test_tiny_experiment_end_to_end_and_cached(tmp_path):
     t2 = run_experiment(TINY, root, tables, log=logs.append)
     assert not any("training" in s or "evaluating" in s for s in logs), logs
     assert render_table(t2) == render_table(t)
+
+
+def test_per_tag_and_trajectory_set_tables_from_the_test_split(tmp_path):
+    root = tmp_path / "exp"
+    for kind in ("per_tag", "trajectory_set"):
+        p = tmp_path / f"{kind}.yaml"
+        p.write_text(f"name: t_{kind}\nkind: {kind}\ntitle: {kind}\ntrain_config: driveirl/configs/train_tiny.yaml\n"
+                     "rows: [{label: Tiny, train: {epochs: 1}}]\n")
+        t = run_experiment(str(p), root, tmp_path / "tables.md", log=lambda *a: None)
+        test = t["rows"][0]["train"]["test"]
+        md = render_table(t)
+        if kind == "per_tag":
+            by = test["ol_l2_yaw_by_tag"]
+            assert by["all"][0] == pytest.approx(test["ol_l2_yaw"])
+            assert f"| (test samples) | {by['all'][1]} |" in md
+        else:  # no choice beats the projection (the least average L2 of the safe set; float16 cache)
+            assert test["ol_l2_m"] >= t["rows"][0]["train"]["test_proj_l2_m"] - 0.01
+            assert f"| Tiny | {test['ol_l2_yaw']:.3f} |" in md
+    assert len(list((root / "models").glob("*.pt"))) == 1  # both tables share the trained row

@@ -7,6 +7,7 @@ rows:
   - {label: Base + Safety (ours), checkpoint: default}
   - {label: Base (ours), checkpoint: default, options: {safety_filter: false}}
   - {label: IDM, planner: {name: idm}}
+  - {label: IDM (NGSIM-calibrated; ours), planner: {name: idm_ngsim}}
   - {label: CS lane follow, planner: {name: constant_speed}}
 paper:
   Expert: [1.000, 0.984, 1.000, 0.000, 0.000, 0.000]
@@ -17,6 +18,7 @@ paper:
 notes: >-
   The shipped model (driveirl/checkpoints/driveirl_default.pt, train_default.yaml: 10,320 train
   windows, 20 epochs). Expert: SUMO's human-like EIDM driver drives the ego (the reference of
-  every other row's L2). IDM at nuPlan defaults with this project's preview governor; CS: constant
-  speed along the lane. eval-cf: closed-loop car-following replay on the NGSIM pairs of the
+  every other row's L2). IDM at nuPlan defaults with this project's preview governor; the NGSIM-calibrated
+  IDM (reference/NOTES.md's pooled calibration) is our extra row; CS: constant speed along the
+  lane. eval-cf: closed-loop car-following replay on the NGSIM pairs of the
   trainer's test split (never trained on).
