@@ -304,7 +304,7 @@ def run_experiment(name: str, root: Path = RESULTS, tables: Path = TABLES_MD, lo
              "train_config": exp.train_config, "suite": exp.suite, "eval_cf": exp.eval_cf,
              "suite_spec": yaml.safe_load(Path(exp.suite).read_text()) if exp.suite else None,
              "rows": rows, "paper": exp.paper, "paper_columns": list(exp.paper_columns), "notes": exp.notes,
-             "command": "driveirl experiment " + (exp.name if exp.path == experiment_path(exp.name) else str(exp.path))}
+             "command": "driveirl experiment " + (exp.name if exp.path == experiment_path(exp.name) else _rel(str(exp.path)))}
     folder = root / exp.name
     folder.mkdir(parents=True, exist_ok=True)
     (folder / "table.json").write_text(json.dumps(table, indent=1, default=float))
@@ -327,6 +327,14 @@ def _rate(iv) -> str:
         return "-"
     hi = "inf" if iv.get("hi") is None else f"{iv['hi']:.0f}"
     return f"{iv['value']:.0f} [{iv['lo']:.0f}, {hi}]"
+
+
+def _rel(path: str) -> str:
+    """``path`` relative to the working directory when it lies below it (tables name repository paths)."""
+    try:
+        return str(Path(path).resolve().relative_to(Path.cwd().resolve()))
+    except ValueError:
+        return str(path)
 
 
 def _md(head: list[str], body: list[list[str]]) -> list[str]:
@@ -389,7 +397,7 @@ def render_table(t: dict) -> str:
             parts.append(f"eval-cf {r['eval_cf']['cpu_s'] / 60:.1f} CPU min")
         if parts:
             cost.append(f"{r['label']}: " + ", ".join(parts))
-    lines += ["", f"Command: `{t['command']}` ({t['experiment']}; base training config "
+    lines += ["", f"Command: `{t['command']}` ({_rel(t['experiment'])}; base training config "
                   f"`{t['train_config'] or '-'}`; test suite `{t['suite'] or '-'}`"
                   + (f", suite seed {t['suite_spec'].get('seed')}" if t.get("suite_spec") else "") + ")."]
     if cost:
