@@ -149,7 +149,7 @@ class TrainConfig:
     accel_aug_mps2: float = 0.0
     accel_aug_prob: float = 1.0
     accel_aug_kinematic: bool = True
-    # the demonstration (the paper's loss ablations; defaults = the paper's base model):
+    # the demonstration of the TRAIN split (the paper's loss ablations; defaults = its base model):
     # label_set 'safe' projects onto and normalises over the safety filter's survivors, 'all'
     # over every candidate ("possibly unsafe demo"); projection 'l2' (average L2) or 'l2_yaw'
     # ("demo w/ weighted yaw", L2 + 2.5 |yaw error|); demo 'projection' or 'ground_truth' (the
