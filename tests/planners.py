@@ -60,3 +60,29 @@ class Crash(ConstantSpeedPlanner):
         import signal
 
         os.kill(os.getpid(), signal.SIGKILL)
+
+
+class Swerve(ConstantSpeedPlanner):
+    """Drives straight off the road at ``angle_rad`` to the lane, then raises after ``t_error_s``
+    (a takeover while the ego is off every lane)."""
+
+    name = "swerve"
+
+    def __init__(self, angle_rad: float = 0.6, t_error_s: float = 4.0):
+        super().__init__()
+        self.angle, self.t_error = angle_rad, t_error_s
+        self._yaw = None
+
+    def plan(self, inp: PlannerInput) -> PlanResult:
+        from driveirl.api import Trajectory
+
+        if inp.t >= self.t_error:
+            raise RuntimeError("swerved")
+        if self._yaw is None:
+            self._yaw = inp.ego.yaw + self.angle
+        n = int(round(self.horizon_s / self.step_s)) + 1
+        tau = self.step_s * np.arange(n)
+        v = max(inp.ego.v, 5.0)
+        return PlanResult(trajectory=Trajectory(
+            t=inp.t + tau, x=inp.ego.x + v * tau * np.cos(self._yaw), y=inp.ego.y + v * tau * np.sin(self._yaw),
+            yaw=np.full(n, self._yaw), v=np.full(n, v), a=np.zeros(n)))

@@ -132,3 +132,16 @@ def test_ego_is_never_inserted_into_another_car(tmp_path):
                        variant=0, suite_seed=4242)
     out = simulate(sc, "expert", run_dir=tmp_path)
     assert collisions(out.log).first_step is None
+
+
+def test_a_takeover_off_every_lane_puts_the_expert_back_on_the_route():
+    # the planner drives off the road (the offroad rule switched off), then raises: the expert
+    # must take over from a place that is on no lane (it used to crash the run)
+    sc = parse_scenario(dict(STRAIGHT, duration_s=8.0, takeover=dict(max_offroad_m=0.0, max_route_deviation_m=0.0,
+                                                                     recovery_s=3.0)))
+    out = simulate(sc, "tests.planners:Swerve", {})
+    first = out.takeovers[0]
+    assert first["reason"] == "planner_error" and first["t_s"] == pytest.approx(4.0)
+    k = int(round(first["t_s"] / sc.step_s))
+    assert out.log.offroad_m[k] > 3.0  # far off the road when handed over
+    assert out.log.ego_mode[k + 5] == 1 and out.log.offroad_m[k + 5] == 0.0  # back on the route, expert driving

@@ -288,10 +288,15 @@ class SumoSim:
         SUMO's drivers (no sublane model) would keep that offset for good, so the expert takes
         the wheel on the centre of the lane it is on (a sideways snap of the offset, at speed)."""
         tc = self.tc
-        if abs(tc.vehicle.getLateralLanePosition(EGO_ID)) > 0.01:
-            edge, idx = tc.vehicle.getLaneID(EGO_ID).rsplit("_", 1)
+        v = tc.vehicle.getSpeed(EGO_ID)
+        lane = tc.vehicle.getLaneID(EGO_ID)
+        if not lane:  # off every lane (the planner left the road): onto the nearest point of its route
+            x, y = tc.vehicle.getPosition(EGO_ID)
+            tc.vehicle.moveToXY(EGO_ID, "", -1, x, y, self.K.INVALID_DOUBLE_VALUE, 1)
+            tc.vehicle.setPreviousSpeed(EGO_ID, v)
+        elif abs(tc.vehicle.getLateralLanePosition(EGO_ID)) > 0.01:
+            edge, idx = lane.rsplit("_", 1)
             x, y = tc.simulation.convert2D(edge, tc.vehicle.getLanePosition(EGO_ID), int(idx))
-            v = tc.vehicle.getSpeed(EGO_ID)
             tc.vehicle.moveToXY(EGO_ID, edge, int(idx), x, y, self.K.INVALID_DOUBLE_VALUE, 1)
             tc.vehicle.setPreviousSpeed(EGO_ID, v)
         self.tc.vehicle.setSpeedMode(EGO_ID, 31)
