@@ -209,7 +209,7 @@ def evaluate_suite(exp: Experiment, name: str, options: dict, root: Path = RESUL
     suite["planners"] = [{"name": name, "label": "row", "options": options}]
     suite["name"] = f"{suite.get('name', suite_p.stem)}_{folder.name}"
     folder.mkdir(parents=True, exist_ok=True)
-    own = folder / "suite.yaml"
+    own = folder / "row_suite.yaml"  # (cosim suite writes its resolved copy to suite.yaml)
     text = yaml.safe_dump(suite, sort_keys=True)
     resume = own.exists() and own.read_text() == text and (folder / "results.jsonl").exists()
     own.write_text(text)
