@@ -420,6 +420,9 @@ def write_paper_tables(root: Path = RESULTS, path: Path = TABLES_MD) -> Path:
     names = [n for n in ORDER if n in tables] + sorted(set(tables) - set(ORDER))
     pre = EXPERIMENTS_DIR / "PREAMBLE.md"
     parts = [pre.read_text().rstrip() + "\n"] if pre.exists() else ["# The paper's tables, rerun\n"]
+    missing = [n for n in list_experiments() if n not in tables]
+    if missing:  # said, not hidden: the tables of this file that have not been computed yet
+        parts.append("Not computed yet: " + ", ".join(f"`driveirl experiment {n}`" for n in missing) + ".\n")
     parts += [render_table(tables[n]) for n in names]
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text("\n".join(parts))
