@@ -40,6 +40,8 @@ from pathlib import Path
 
 import yaml
 
+from driveirl.yamlfile import read_mapping
+
 EXPERIMENTS_DIR = Path(__file__).parent / "experiments"
 RESULTS = Path("results/experiments")
 TABLES_MD = Path("results/paper_tables.md")
@@ -85,14 +87,7 @@ def experiment_path(name: str) -> Path:
 
 def load_experiment(name: str) -> Experiment:
     path = experiment_path(name)
-    try:
-        d = yaml.safe_load(path.read_text())
-    except FileNotFoundError:
-        raise ExperimentError(f"{path}: file not found (experiments: {', '.join(list_experiments())})") from None
-    except yaml.YAMLError as err:
-        raise ExperimentError(f"{path}: not valid YAML: {str(err).splitlines()[0]}") from None
-    if not isinstance(d, dict):
-        raise ExperimentError(f"{path}: expected a mapping at the top level")
+    d = read_mapping(path, ExperimentError, missing_hint=f" (experiments: {', '.join(list_experiments())})")
     known = {"name", "title", "kind", "train_config", "suite", "eval_cf", "rows", "paper", "paper_columns", "notes"}
     bad = sorted(set(d) - known)
     if bad:

@@ -79,7 +79,6 @@ from pathlib import Path
 
 import numpy as np
 import torch
-import yaml
 
 from driveirl.data.split import split_of
 from driveirl.api import PlannerInput
@@ -89,6 +88,7 @@ from driveirl.geometry import wrap_angle
 from driveirl.prediction import PredictionConfig, predict
 from driveirl.proposals import ProposalSet
 from driveirl.safety import SafetyConfig, safety_filter
+from driveirl.yamlfile import read_mapping
 
 CACHE_VERSION = 2  # 2: stop lines carry their heading in training scenes (demos.signals_at); a standing ego is not at fault
 AUG_NOISE = {"low": (1.2, 0.8, 0.1, 0.1), "high": (2.5, 1.5, 0.3, 0.2), "none": (0.0, 0.0, 0.0, 0.0)}
@@ -161,14 +161,7 @@ class TrainConfig:
     @staticmethod
     def load(path: str | Path, overrides: dict | None = None) -> "TrainConfig":
         """Read a training config; ``ConfigError`` (one line: file, field) on bad input."""
-        try:
-            d = yaml.safe_load(Path(path).read_text()) or {}
-        except FileNotFoundError:
-            raise ConfigError(f"{path}: file not found") from None
-        except yaml.YAMLError as err:
-            raise ConfigError(f"{path}: not valid YAML: {str(err).splitlines()[0]}") from None
-        if not isinstance(d, dict):
-            raise ConfigError(f"{path}: expected a mapping at the top level")
+        d = read_mapping(path, ConfigError, empty_ok=True)
         d.update(overrides or {})
         known = {f.name: f for f in dataclasses.fields(TrainConfig)}
         bad = sorted(set(d) - set(known))

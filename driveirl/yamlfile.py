@@ -1,0 +1,23 @@
+"""The one YAML reader of the driveirl configs (training configs, experiment files)."""
+from __future__ import annotations
+
+from pathlib import Path
+
+import yaml
+
+
+def read_mapping(path: str | Path, error: type[Exception], empty_ok: bool = False, missing_hint: str = "") -> dict:
+    """The top-level mapping of ``path``; ``error`` with one line naming the file when it is
+    missing (plus ``missing_hint``), not YAML, or not a mapping (an empty file is ``{}`` when
+    ``empty_ok``)."""
+    try:
+        d = yaml.safe_load(Path(path).read_text())
+    except FileNotFoundError:
+        raise error(f"{path}: file not found{missing_hint}") from None
+    except yaml.YAMLError as err:
+        raise error(f"{path}: not valid YAML: {str(err).splitlines()[0]}") from None
+    if d is None and empty_ok:
+        d = {}
+    if not isinstance(d, dict):
+        raise error(f"{path}: expected a mapping at the top level")
+    return d
