@@ -2,7 +2,8 @@
 
 A kinematic bicycle model (reference point: the box centre, slip angle from the steering
 angle) driven by a tracking controller: longitudinal feed-forward of the plan's acceleration
-plus speed and along-track position feedback; lateral pure pursuit on the planned path.
+plus speed and along-track position feedback; lateral: the planned path's curvature fed
+forward plus cross-track and heading feedback at the nearest point of the path.
 Actuator limits bound acceleration, jerk, steering angle and steering rate, so the ego cannot
 do what a real car could not (the paper's open-loop evaluation "teleported" the ego).
 """
@@ -32,8 +33,11 @@ class TrackerGains:
     k_speed: float = 1.2  # [1/s] speed error -> acceleration
     k_pos: float = 0.4  # [1/s^2] along-track position error -> acceleration
     preview_s: float = 0.1  # [s] how far ahead on the plan the longitudinal reference is read
-    lookahead_min_m: float = 4.0  # [m] pure-pursuit lookahead floor
-    lookahead_time_s: float = 0.9  # [s] lookahead grows with speed
+    lookahead_min_m: float = 4.0  # [m] lateral feedback distance d (errors decay over ~d) floor
+    lookahead_time_s: float = 0.9  # [s] d grows with speed
+    damping: float = 1.0  # [-] damping ratio of the lateral error dynamics (1 = critical)
+    curvature_window_s: float = 0.25  # [s] feed-forward: mean path curvature over this far ahead
+    curvature_window_min_m: float = 1.0  # [m] ... but at least this far
 
 
 def _interp(traj: Trajectory, t: float) -> tuple[float, float, float, float, float]:
@@ -52,24 +56,43 @@ def track(state: EgoState, traj: Trajectory, gains: TrackerGains = TrackerGains(
     a_cmd = a_r + gains.k_speed * (v_r - state.v) + gains.k_pos * e_lon
     if v_r < 0.05 and a_r <= 0.0 and state.v < 0.3:  # plan says stand still: hold the brake
         a_cmd = min(a_cmd, -1.0)
-    # pure pursuit on the planned path (points ahead of the ego only)
-    ld = max(gains.lookahead_min_m, gains.lookahead_time_s * state.v)
-    px, py = np.asarray(traj.x), np.asarray(traj.y)
-    rel_x = (px - state.x) * c + (py - state.y) * s
-    rel_y = -(px - state.x) * s + (py - state.y) * c
-    dist = np.hypot(rel_x, rel_y)
-    ahead = (rel_x > 0.5) & (dist >= ld)
-    if ahead.any():
-        k = int(np.argmax(ahead))
-        tx, ty = rel_x[k], rel_y[k]
-    else:  # the plan ends within the lookahead: extend along its final heading
-        hd = traj.yaw[-1] - state.yaw
-        ex, ey = rel_x[-1] + ld * math.cos(hd), rel_y[-1] + ld * math.sin(hd)
-        tx, ty = ex, ey
-    l2 = tx * tx + ty * ty
-    curvature = 2.0 * ty / max(l2, 1e-6)
-    steer = math.atan(curvature * limits.wheelbase_m)
+    steer = _lateral(state, traj, gains, limits)
     return a_cmd, steer
+
+
+def _lateral(state: EgoState, traj: Trajectory, gains: TrackerGains, limits: VehicleLimits) -> float:
+    """Steering angle [rad]: the path curvature ahead fed forward, plus feedback on the signed
+    cross-track error e_y and course error e_psi (heading plus slip angle) at the nearest point of the planned path:
+    kappa = kappa_path - e_y / d^2 - 2 zeta e_psi / d. In arc length this makes
+    e_y'' + (2 zeta / d) e_y' + e_y / d^2 = 0: errors decay over about d metres whatever the
+    speed. Unlike pure pursuit (which steers at a chord to a point a lookahead ahead) it does not
+    cut the corner on a curve: the replaced pure pursuit put the ego ~0.5 m inside right turns,
+    off the drivable area (takeovers "offroad" in the paper_test suite)."""
+    px, py = np.asarray(traj.x, float), np.asarray(traj.y, float)
+    yaw_p = np.unwrap(np.asarray(traj.yaw, float))
+    s = np.concatenate([[0.0], np.cumsum(np.hypot(np.diff(px), np.diff(py)))])
+    # nearest point: on the segments of the polyline (foot of the perpendicular)
+    if len(px) < 2:
+        return 0.0
+    ax, ay = px[:-1], py[:-1]
+    dx, dy = np.diff(px), np.diff(py)
+    seg2 = np.maximum(dx * dx + dy * dy, 1e-12)
+    u = np.clip(((state.x - ax) * dx + (state.y - ay) * dy) / seg2, 0.0, 1.0)
+    fx, fy = ax + u * dx, ay + u * dy
+    j = int(np.argmin((state.x - fx) ** 2 + (state.y - fy) ** 2))
+    s0 = float(s[j] + u[j] * np.sqrt(seg2[j]))
+    psi0 = float(np.interp(s0, s, yaw_p)) if s[-1] > 1e-6 else float(yaw_p[0])
+    e_y = -(state.x - fx[j]) * math.sin(psi0) + (state.y - fy[j]) * math.cos(psi0)  # left of path > 0
+    beta = math.atan(0.5 * math.tan(state.steering))  # the centre moves along yaw + beta
+    e_psi = float(wrap_angle(state.yaw + beta - psi0))
+    w = max(gains.curvature_window_min_m, gains.curvature_window_s * state.v)
+    s1 = min(s0 + w, float(s[-1]))
+    kappa_ff = (float(np.interp(s1, s, yaw_p)) - psi0) / (s1 - s0) if s1 - s0 > 0.1 else 0.0
+    d = max(gains.lookahead_min_m, gains.lookahead_time_s * state.v)
+    kappa = kappa_ff - e_y / (d * d) - 2.0 * gains.damping * e_psi / d
+    # centre-referenced bicycle: kappa = 2 sin(beta) / L, tan(beta) = tan(delta) / 2
+    sin_beta = float(np.clip(0.5 * kappa * limits.wheelbase_m, -0.99, 0.99))
+    return math.atan(2.0 * math.tan(math.asin(sin_beta)))
 
 
 def step(state: EgoState, a_cmd: float, steer_cmd: float, dt: float,

@@ -58,3 +58,26 @@ def test_tracker_converges_onto_an_offset_straight_plan():
     assert s.y == pytest.approx(1.0, abs=0.05)
     assert s.v == pytest.approx(10.0, abs=0.05)
     assert abs(s.yaw) < 0.01
+
+
+def _circle_plan(s, R: float, v: float) -> Trajectory:
+    """8 s at speed v along the circle of radius R centred at (0, R) (a left turn), from the
+    point of the circle nearest the ego."""
+    t = np.arange(0, 8.01, 0.1)
+    th = math.atan2(s.x, R - s.y) + v * t / R
+    return Trajectory(t=s.t + t, x=R * np.sin(th), y=R - R * np.cos(th), yaw=th,
+                      v=np.full_like(t, v), a=np.zeros_like(t))
+
+
+@pytest.mark.parametrize("R, v", [(8.0, 4.0), (12.0, 6.0), (30.0, 12.0)])
+def test_tracker_follows_a_circle_without_cutting_the_corner(R, v):
+    """Curvature feed-forward: on a steady turn the ego stays on the planned circle (pure
+    pursuit with a 4-11 m lookahead settled 0.57-0.77 m inside these circles)."""
+    s = _ego(v=v)
+    err = []
+    for _ in range(150):
+        a, d = track(s, _circle_plan(s, R, v))
+        s = step(s, a, d, 0.1)
+        err.append(math.hypot(s.x, s.y - R) - R)
+    assert max(abs(e) for e in err) < 0.25  # the entry transient (steering-rate limit)
+    assert abs(err[-1]) < 0.02
