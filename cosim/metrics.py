@@ -78,6 +78,7 @@ from typing import NamedTuple
 import numpy as np
 from scipy.signal import savgol_filter
 
+from driveirl.ahead import clipped_x_range
 from driveirl.runlog import MODE_PLANNER, RunLog
 from driveirl.geometry import box_corners, boxes_overlap, interpolate_polyline, project_to_polyline, wrap_angle
 
@@ -237,23 +238,24 @@ def lead_gap(log: RunLog, kinds: tuple[int, ...] | None = None) -> np.ndarray:
     """Per-step bumper-to-bumper gap (T,) [m] to the nearest agent ahead in the ego's corridor.
 
     Candidates: valid agents (of ``kinds``; all kinds when None) whose centre lies ahead of the
-    ego centre (ego-frame x > 0) and whose box overlaps the ego's lateral corridor, i.e. the
-    ego-frame lateral extent of the agent's corners [min y, max y] intersects
-    (-w_ego/2, w_ego/2); for an agent aligned with the ego this is |y| < (w_ego + w_agent)/2.
-    Gap = (smallest ego-frame x of the agent's corners) - l_ego/2 (the distance from the ego's
-    front bumper to the agent's nearest point along the ego axis), floored at 0 (overlap).
-    inf when no candidate.
+    ego centre (ego-frame x > 0) and whose box overlaps the ego's lateral corridor
+    |y| < w_ego / 2 (for an agent aligned with the ego: |y| < (w_ego + w_agent) / 2).
+    Gap = the smallest ego-frame x of the part of the agent's box inside the corridor (the
+    exact clip of :func:`driveirl.ahead.clipped_x_range`, as the safety filter measures it)
+    - l_ego / 2, floored at 0 (overlap). A corner outside the corridor does not count: a car
+    angled across the lane edge is as near as its part in the ego's way. inf when no candidate.
     """
     T, N = log.agents_valid.shape
     if N == 0:
         return np.full(T, np.inf)
     local = _to_ego_frame(log, _agent_corners(log))  # (T, N, 4, 2)
-    hw = log.ego_width / 2.0
-    in_corridor = (local[..., 1].min(-1) < hw) & (local[..., 1].max(-1) > -hw)
-    cand = agents_ahead(log) & in_corridor
+    xmin, _ = clipped_x_range(local[..., 0].reshape(-1, 4), local[..., 1].reshape(-1, 4),
+                              log.ego_width / 2.0)
+    xmin = xmin.reshape(T, N)
+    cand = agents_ahead(log) & np.isfinite(xmin)
     if kinds is not None:
         cand &= np.isin(log.agents_kind, np.asarray(kinds))
-    gap = np.maximum(local[..., 0].min(-1) - log.ego_length / 2.0, 0.0)
+    gap = np.maximum(xmin - log.ego_length / 2.0, 0.0)
     return np.where(cand, gap, np.inf).min(axis=1)
 
 

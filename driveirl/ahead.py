@@ -35,7 +35,7 @@ class Ahead:
     index: np.ndarray  # (P, T) int, agent index into PredictedAgents, -1 when none
 
 
-def _clipped_x_range(lx: np.ndarray, ly: np.ndarray, c: float):
+def clipped_x_range(lx: np.ndarray, ly: np.ndarray, c: float):
     """Min and max x of convex quads (M, 4) clipped to the strip |y| <= c (+inf / -inf where empty)."""
     inside = np.abs(ly) <= c  # (M, 4)
     big = np.inf
@@ -205,7 +205,7 @@ def track_ahead(
         c_, s_ = cr[kk, pp][:, None], sr[kk, pp][:, None]
         lx = cx[kk, pp][:, None] + c_ * ox - s_ * oy
         ly = cy[kk, pp][:, None] + s_ * ox + c_ * oy
-        xmin, xmax = _clipped_x_range(lx, ly, c)
+        xmin, xmax = clipped_x_range(lx, ly, c)
         g[kk, pp] = np.where(xmax > hl, xmin - hl, np.inf)
     g[g > max_range] = np.inf
 

@@ -1,6 +1,8 @@
 """Unit tests of cosim.metrics on synthetic run logs with hand-computable answers (no SUMO)."""
 import json
 
+import math
+
 import numpy as np
 import pytest
 
@@ -124,6 +126,17 @@ def test_lead_gap_rotated_and_corridor():
     log3 = make_log(np.zeros((1, 2)), ego_v=0.0, agents_xy=[[10.0, 2.0]])
     assert np.isinf(M.lead_gap(log3)[0])
     assert M.compute_metrics(log3)["min_gap_m"] is None
+
+
+def test_lead_gap_counts_only_the_part_of_an_angled_box_inside_the_corridor():
+    # a 4 x 2 m car at 45 deg, centre (10, 2): its nearest corner (7.879, 1.293) lies outside
+    # the ego's corridor |y| <= 0.95; the part inside starts where its edge crosses y = 0.95,
+    # at x = 7.879 + (1.293 - 0.95) = 8.222 (the edge runs at -45 deg)
+    log = make_log(np.zeros((1, 2)), ego_v=0.0, agents_xy=[[10.0, 2.0]], agents_yaw=np.pi / 4)
+    c = 0.5 * math.sqrt(2.0)
+    x_in = (10.0 - 3.0 * c) + ((2.0 - c) - 0.95)  # corner x + (corner y - corridor edge)
+    assert x_in == pytest.approx(8.222, abs=1e-3)
+    assert M.lead_gap(log)[0] == pytest.approx(x_in - 2.4)
 
 
 def test_invalid_agents_are_ignored():
