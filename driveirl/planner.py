@@ -6,7 +6,11 @@ One planning step (``plan``):
 2. ``prediction.predict``: IDM / constant-velocity forecasts of the road users within
    ``agent_range_m`` of the ego now (farther ones cannot matter within the horizon for the
    safety filter's braking world, nor within the TTC feature's 4 s window at city speeds).
-3. ``safety.safety_filter`` (unless ``safety_filter=False``: then every proposal is eligible).
+3. ``safety.safety_filter`` (unless ``safety_filter=False``: then every proposal is eligible),
+   then yielding at crosswalks in use (``crosswalk.py``, ours; ``crosswalk_yield=False`` turns
+   it off): proposals that would enter a crosswalk a pedestrian is crossing are dropped, unless
+   no proposal that passes the filter can stay out (too close to stop: the box checks decide).
+   Training labels use the filter alone.
 4. ``features.compute_features`` on the eligible proposals only, 5. the scoring network.
 6. The eligible proposal with the highest score (first index on ties). When nothing passes the
    filter: the least-violating proposal (ties: hardest braking), status SAFETY_FALLBACK, and
@@ -29,6 +33,7 @@ import numpy as np
 import torch
 
 from driveirl.api import Agents, MapContext, PlannerInput, PlanResult, PlanStatus, Route, Trajectory
+from driveirl.crosswalk import CrosswalkConfig, blocked_crosswalks, enters_blocked
 from driveirl.generation import ProposalConfig, generate
 from driveirl.geometry import project_near, project_to_polyline
 from driveirl.prediction import LanePathCache, PredictionConfig, predict
@@ -64,6 +69,8 @@ class DriveIRLPlanner:
         proposal_cfg: ProposalConfig | None = None,
         prediction_cfg: PredictionConfig | None = None,
         safety_cfg: SafetyConfig | None = None,
+        crosswalk_yield: bool = True,
+        crosswalk_cfg: CrosswalkConfig | None = None,
         feature_cfg=None,
         scorer: Scorer | None = None,
         agent_range_m: float = 120.0,
@@ -81,6 +88,7 @@ class DriveIRLPlanner:
         self.proposal_cfg = proposal_cfg or ProposalConfig()
         self.prediction_cfg = prediction_cfg or PredictionConfig()
         self.safety_cfg = safety_cfg or SafetyConfig()
+        self.crosswalk_cfg = (crosswalk_cfg or CrosswalkConfig()) if crosswalk_yield else None
         self.agent_range_m = float(agent_range_m)  # [m] road users farther than this are ignored
         self.scorer = scorer
         self.model = None
@@ -165,8 +173,10 @@ class DriveIRLPlanner:
         if self.use_safety_filter:
             sres = safety_filter(proposals, predicted, ego.length, ego.width, self.safety_cfg)
             safe = sres.safe.copy()
+            n_blocked, yielded = self._yield_at_crosswalks(inp, map_, route, sres, safe)
         else:
             safe = np.ones(P, bool)
+            n_blocked, yielded = 0, False
         timing["filter"] = (time.perf_counter() - t0) * 1e3
 
         # 4./5. features and scores of the eligible proposals
@@ -204,6 +214,8 @@ class DriveIRLPlanner:
             "chosen_accel": float(proposals.accel[chosen]),
             "chosen_radius": float(proposals.radius[chosen]),
             "safety_filter": self.use_safety_filter,
+            "crosswalks_blocked": n_blocked,
+            "crosswalk_yield": yielded,
             "checkpoint": str(self.checkpoint_path) if self.checkpoint_path else None,
         }
         if sres is not None:
@@ -214,6 +226,23 @@ class DriveIRLPlanner:
                           info=info)
 
     # -------------------------------------------------------------------------- helpers
+    def _yield_at_crosswalks(self, inp: PlannerInput, map_, route, sres, safe: np.ndarray):
+        """Drop (in place) the safe proposals that enter a crosswalk in use, when some safe
+        proposal stays out. Returns (blocked crosswalks, whether the rule narrowed the set)."""
+        if self.crosswalk_cfg is None or map_ is None or not map_.crosswalks or not safe.any():
+            return 0, False
+        blocked = blocked_crosswalks(map_.crosswalks, route, inp.agents, inp.ego.width, self.crosswalk_cfg)
+        if not blocked:
+            return 0, False
+        mod = sres.modified
+        enters = enters_blocked(blocked, mod.xy, mod.yaw, mod.v, inp.ego.length, inp.ego.width,
+                                self.safety_cfg.stopped_speed, self.crosswalk_cfg.committed_m)
+        keep = safe & ~enters
+        if not keep.any() or keep.sum() == safe.sum():
+            return len(blocked), False
+        safe &= keep
+        return len(blocked), True
+
     def _score(self, feats: dict, proposals: ProposalSet) -> np.ndarray:
         if self.scorer is not None:
             out = self.scorer(feats, proposals)
