@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from driveirl.api import AgentKind, Agents, EgoState, Lane, MapContext, PlannerInput, Route
-from driveirl.crosswalk import CrosswalkConfig, blocked_crosswalks, enters_blocked, points_in_polygon
+from driveirl.crosswalk import blocked_crosswalks, enters_blocked, points_in_polygon
 from driveirl.geometry import arc_length, resample
 from driveirl.planner import DriveIRLPlanner
 
