@@ -140,8 +140,9 @@ def test_label_filter_config_validation(tmp_path):
     assert cfg.label_max_end_m == 5.0 and cfg.label_max_l2_m is None
     assert cfg.accel_aug() == {"max_mps2": 1.0, "prob": 1.0, "kinematic": True}
     assert cfg.out == "results/cache/driveirl_cf_fix.pt"  # not the shipped model
-    d = TrainConfig.load("driveirl/configs/train_default.yaml")  # unchanged behaviour
-    assert d.label_max_end_m is None and d.label_max_l2_m is None and d.accel_aug() is None
+    d = TrainConfig.load("driveirl/configs/train_default.yaml")  # the shipped model's: no label
+    assert d.label_max_end_m is None and d.label_max_l2_m is None  # filter, the accel. augmentation
+    assert d.accel_aug() == {"max_mps2": 1.0, "prob": 1.0, "kinematic": True}
 
 
 def _scene_with_history():

@@ -1,5 +1,7 @@
-# DriveIRL training with the issue-4 car-following fixes (NOT the shipped model: better on NGSIM
-# car-following, worse on the strip scenarios; docs/training.md): train_default.yaml plus
+# DriveIRL training with the issue-4 car-following fixes (session 2; not shipped: the shipped
+# default has the acceleration augmentation since session 4 but not the label filter, which was
+# better on NGSIM car-following, worse on the strip scenarios; docs/training.md): the session-2
+# train_default.yaml plus
 #  * the label filter: train samples whose projected label (the safe candidate nearest the
 #    expert by average L2) ends more than 5 m from the expert at the 8 s horizon are dropped
 #    (on the augmented NGSIM draws such labels end on average 10.7 m BEHIND the human: the

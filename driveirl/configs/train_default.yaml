@@ -1,5 +1,7 @@
 # Default DriveIRL training (issue 4): SUMO-expert demonstrations (record them first with
 # `cosim record scenarios/record/record_default.yaml`) + the vendored NGSIM I-80 pairs.
+# The paper's setup plus one addition (ours, issue 4 / 7): the acceleration augmentation below,
+# which keeps the network from copying the ego's current acceleration (docs/training.md).
 name: driveirl_default
 seed: 0
 split_seed: 0
@@ -9,6 +11,9 @@ sources:
   ngsim: {stride_s: 1.0}
 augment: low            # low | high | none (initial-state perturbation of train windows)
 augment_copies: 2       # K pre-drawn augmented copies per train window in the feature cache
+accel_aug_mps2: 1.0     # [m/s^2] offset ~ U(-1, 1) on the ego's current + 1 s history acceleration (0 = off)
+accel_aug_prob: 1.0     # probability per train draw
+accel_aug_kinematic: true  # history speeds / positions consistent with the offset
 epochs: 20
 batch_size: 64
 lr: 0.001
