@@ -10,7 +10,11 @@ One planning step (``plan``):
    then yielding at crosswalks in use (``crosswalk.py``, ours; ``crosswalk_yield=False`` turns
    it off): proposals that would enter a crosswalk a pedestrian is crossing are dropped, unless
    no proposal that passes the filter can stay out (too close to stop: the box checks decide).
-   Training labels use the filter alone.
+   Then (ours) **route keeping**: proposals that stray more than ``route_margin_m`` beyond the
+   ego's current offset from the route centreline are dropped (unless none stays): a Dubins
+   rejoin path with a large radius at a tight turn (the strip's U-turns) can leave the road, and
+   neither the filter nor the features see the drivable area. Training labels use the filter
+   alone.
 4. ``features.compute_features`` on the eligible proposals only, 5. the scoring network.
 6. The eligible proposal with the highest score (first index on ties). When nothing passes the
    filter: the least-violating proposal (ties: hardest braking), status SAFETY_FALLBACK, and
@@ -71,6 +75,7 @@ class DriveIRLPlanner:
         safety_cfg: SafetyConfig | None = None,
         crosswalk_yield: bool = True,
         crosswalk_cfg: CrosswalkConfig | None = None,
+        route_margin_m: float | None = 1.0,
         feature_cfg=None,
         scorer: Scorer | None = None,
         agent_range_m: float = 120.0,
@@ -89,6 +94,7 @@ class DriveIRLPlanner:
         self.prediction_cfg = prediction_cfg or PredictionConfig()
         self.safety_cfg = safety_cfg or SafetyConfig()
         self.crosswalk_cfg = (crosswalk_cfg or CrosswalkConfig()) if crosswalk_yield else None
+        self.route_margin_m = None if route_margin_m is None else float(route_margin_m)  # [m]
         self.agent_range_m = float(agent_range_m)  # [m] road users farther than this are ignored
         self.scorer = scorer
         self.model = None
@@ -174,9 +180,10 @@ class DriveIRLPlanner:
             sres = safety_filter(proposals, predicted, ego.length, ego.width, self.safety_cfg)
             safe = sres.safe.copy()
             n_blocked, yielded = self._yield_at_crosswalks(inp, map_, route, sres, safe)
+            n_strays = self._keep_to_route(route, proposals, s_hint, safe)
         else:
             safe = np.ones(P, bool)
-            n_blocked, yielded = 0, False
+            n_blocked, yielded, n_strays = 0, False, 0
         timing["filter"] = (time.perf_counter() - t0) * 1e3
 
         # 4./5. features and scores of the eligible proposals
@@ -216,6 +223,7 @@ class DriveIRLPlanner:
             "safety_filter": self.use_safety_filter,
             "crosswalks_blocked": n_blocked,
             "crosswalk_yield": yielded,
+            "route_strays_dropped": n_strays,
             "checkpoint": str(self.checkpoint_path) if self.checkpoint_path else None,
         }
         if sres is not None:
@@ -242,6 +250,24 @@ class DriveIRLPlanner:
             return len(blocked), False
         safe &= keep
         return len(blocked), True
+
+    def _keep_to_route(self, route: Route, proposals: ProposalSet, s_hint: float, safe: np.ndarray) -> int:
+        """Drop (in place) the safe proposals whose path strays more than ``route_margin_m``
+        beyond the ego's offset from the route centreline now (every 0.5 s of the horizon), when
+        some safe proposal stays. Returns how many were dropped."""
+        if self.route_margin_m is None or not safe.any():
+            return 0
+        step = max(int(round(0.5 / float(proposals.t[1] - proposals.t[0]))), 1) if len(proposals.t) > 1 else 1
+        xy = proposals.xy[:, ::step]
+        _, lat, _ = project_near(xy, route.centerline, route.s, s_hint + proposals.s[:, ::step], 8.0)
+        lat = np.abs(lat)
+        strays = lat.max(axis=1) > lat[:, 0] + self.route_margin_m
+        keep = safe & ~strays
+        if not keep.any() or keep.sum() == safe.sum():
+            return 0
+        n = int(safe.sum() - keep.sum())
+        safe &= keep
+        return n
 
     def _score(self, feats: dict, proposals: ProposalSet) -> np.ndarray:
         if self.scorer is not None:

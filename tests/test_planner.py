@@ -173,3 +173,36 @@ def test_closed_loop_follows_curved_route():
                      v=float(tr.v[5]), a=float(tr.a[5]), steering=0.0)
     _, lat, _ = project_to_polyline(np.array([e.x, e.y]), c)
     assert abs(float(lat)) < 0.2 and e.v == pytest.approx(12.0) and e.y > 10.0
+
+
+def _u_turn_route(R: float = 6.0):
+    """North 50 m, a half circle of radius R, then south 150 m (the strip's turnarounds)."""
+    th = np.linspace(0.0, np.pi, 40)
+    pts = np.concatenate([np.stack([np.zeros(50), np.linspace(0, 49, 50)], 1),
+                          np.stack([R - R * np.cos(th), 50 + R * np.sin(th)], 1),
+                          np.stack([np.full(150, 2 * R), np.linspace(49, -100, 150)], 1)])
+    c = resample(pts, 1.0)
+    return MapContext(lanes=(Lane("L", c, 3.2, 13.0),), lane_index={"L": 0}), Route(("L",), c, arc_length(c), np.full(len(c), 13.0))
+
+
+def test_route_keeping_drops_rejoin_paths_that_leave_a_tight_turn():
+    # 0.3 m off the centreline just before a U-turn, Dubins rejoin paths with large radii run
+    # far outside it; a scorer that prefers them gets one only without route keeping
+    m, r = _u_turn_route()
+    ego = EgoState(t=0.0, x=0.3, y=50.0, yaw=np.pi / 2, v=5.0, a=0.0, steering=0.0)
+    inp = PlannerInput(step=0, t=0.0, ego=ego, agents=scene()[0].agents, map=m, route=r, ego_history=())
+
+    def stray(xy):  # (P, T, 2) -> (P,) [m] farthest distance from the route's vertices
+        return np.hypot(xy[:, :, None, 0] - r.centerline[None, None, :, 0],
+                        xy[:, :, None, 1] - r.centerline[None, None, :, 1]).min(-1).max(-1)
+
+    far = lambda feats, proposals: stray(proposals.xy)  # noqa: E731
+    for margin, ok in ((1.0, True), (None, False)):
+        pl = DriveIRLPlanner(scorer=far, route_margin_m=margin)
+        pl.reset(m, r)
+        res = pl.plan(inp)
+        tr = res.trajectory
+        d = float(stray(np.stack([tr.x, tr.y], -1)[None])[0])
+        assert (d < 0.3 + 1.0 + 0.6) is ok  # (+0.6: vertex spacing and the 0.5 s sampling)
+        assert (res.info["route_strays_dropped"] > 0) is ok
+    assert d > 2.0
