@@ -3,7 +3,7 @@
 A kinematic bicycle model (reference point: the box centre, slip angle from the steering
 angle) driven by a tracking controller: longitudinal feed-forward of the plan's acceleration
 plus speed and along-track position feedback; lateral: the planned path's curvature fed
-forward plus cross-track and heading feedback at the nearest point of the path.
+forward plus cross-track and course feedback at the nearest point of the path.
 Actuator limits bound acceleration, jerk, steering angle and steering rate, so the ego cannot
 do what a real car could not (the paper's open-loop evaluation "teleported" the ego).
 """
@@ -62,8 +62,8 @@ def track(state: EgoState, traj: Trajectory, gains: TrackerGains = TrackerGains(
 
 def _lateral(state: EgoState, traj: Trajectory, gains: TrackerGains, limits: VehicleLimits) -> float:
     """Steering angle [rad]: the path curvature ahead fed forward, plus feedback on the signed
-    cross-track error e_y and course error e_psi (heading plus slip angle) at the nearest point of the planned path:
-    kappa = kappa_path - e_y / d^2 - 2 zeta e_psi / d. In arc length this makes
+    cross-track error e_y and course error e_psi (heading plus slip angle) at the nearest point
+    of the planned path: kappa = kappa_path - e_y / d^2 - 2 zeta e_psi / d. In arc length this makes
     e_y'' + (2 zeta / d) e_y' + e_y / d^2 = 0: errors decay over about d metres whatever the
     speed. Unlike pure pursuit (which steers at a chord to a point a lookahead ahead) it does not
     cut the corner on a curve: the replaced pure pursuit put the ego ~0.5 m inside right turns,

@@ -61,6 +61,17 @@ def _subset_proposals(p: ProposalSet, idx: np.ndarray) -> ProposalSet:
                        accel=p.accel[idx], radius=p.radius[idx])
 
 
+def _narrow(safe: np.ndarray, ok: np.ndarray) -> int:
+    """safe &= ok in place, unless that leaves nothing: the rules after the filter only choose
+    among safe proposals, they never leave the planner without one. Returns how many dropped."""
+    keep = safe & ok
+    if not keep.any():
+        return 0
+    n = int(safe.sum() - keep.sum())
+    safe &= keep
+    return n
+
+
 class DriveIRLPlanner:
     """The DriveIRL planner behind the ``Planner`` protocol of ``driveirl.api``."""
 
@@ -245,11 +256,7 @@ class DriveIRLPlanner:
         mod = sres.modified
         enters = enters_blocked(blocked, mod.xy, mod.yaw, mod.v, inp.ego.length, inp.ego.width,
                                 self.safety_cfg.stopped_speed, self.crosswalk_cfg.committed_m)
-        keep = safe & ~enters
-        if not keep.any() or keep.sum() == safe.sum():
-            return len(blocked), False
-        safe &= keep
-        return len(blocked), True
+        return len(blocked), _narrow(safe, ~enters) > 0
 
     def _keep_to_route(self, route: Route, proposals: ProposalSet, s_hint: float, safe: np.ndarray) -> int:
         """Drop (in place) the safe proposals whose path strays more than ``route_margin_m``
@@ -261,13 +268,7 @@ class DriveIRLPlanner:
         xy = proposals.xy[:, ::step]
         _, lat, _ = project_near(xy, route.centerline, route.s, s_hint + proposals.s[:, ::step], 8.0)
         lat = np.abs(lat)
-        strays = lat.max(axis=1) > lat[:, 0] + self.route_margin_m
-        keep = safe & ~strays
-        if not keep.any() or keep.sum() == safe.sum():
-            return 0
-        n = int(safe.sum() - keep.sum())
-        safe &= keep
-        return n
+        return _narrow(safe, lat.max(axis=1) <= lat[:, 0] + self.route_margin_m)
 
     def _score(self, feats: dict, proposals: ProposalSet) -> np.ndarray:
         if self.scorer is not None:
