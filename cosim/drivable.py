@@ -8,15 +8,7 @@ from __future__ import annotations
 
 import numpy as np
 
-
-def point_segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """Distances (K, S) [m] from points p (K, 2) to segments a->b (S, 2)."""
-    d = b - a
-    L2 = np.maximum(np.einsum("ij,ij->i", d, d), 1e-12)
-    rel = p[:, None, :] - a[None]
-    u = np.clip(np.einsum("ksj,sj->ks", rel, d) / L2, 0.0, 1.0)
-    foot = a[None] + u[..., None] * d[None]
-    return np.linalg.norm(p[:, None, :] - foot, axis=-1)
+from driveirl.geometry import point_segment_distance
 
 
 def outside_distance(points: np.ndarray, seg_a: np.ndarray, seg_b: np.ndarray,

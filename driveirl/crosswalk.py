@@ -23,6 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from driveirl.api import AgentKind, Agents, Route
+from driveirl.geometry import point_segment_distance
 
 
 @dataclass(frozen=True)
@@ -48,12 +49,7 @@ def points_in_polygon(pts: np.ndarray, poly: np.ndarray) -> np.ndarray:
 
 def _boundary_distance(pts: np.ndarray, poly: np.ndarray) -> np.ndarray:
     """(M,) [m] distance from points (M, 2) to the polygon's boundary."""
-    a, b = poly, np.roll(poly, -1, axis=0)
-    d = b - a
-    L2 = np.maximum(np.einsum("ij,ij->i", d, d), 1e-12)
-    u = np.clip(np.einsum("mkj,kj->mk", pts[:, None, :] - a[None], d) / L2, 0.0, 1.0)
-    foot = a[None] + u[..., None] * d[None]
-    return np.linalg.norm(pts[:, None, :] - foot, axis=-1).min(axis=1)
+    return point_segment_distance(pts, poly, np.roll(poly, -1, axis=0)).min(axis=1)
 
 
 def _distance_to_polygon(pts: np.ndarray, poly: np.ndarray) -> np.ndarray:

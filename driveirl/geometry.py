@@ -310,3 +310,13 @@ def box_separation(dx, dy, yaw_a, hla, hwa, yaw_b, hlb, hwb):
     s3 = np.abs(dx * cb + dy * sb) - hlb - (hla * cd + hwa * sd)
     s4 = np.abs(dy * cb - dx * sb) - hwb - (hla * sd + hwa * cd)
     return np.maximum(np.maximum(s1, s2), np.maximum(s3, s4))
+
+
+def point_segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """Distances (K, S) [m] from points p (K, 2) to segments a->b (S, 2)."""
+    d = b - a
+    L2 = np.maximum(np.einsum("ij,ij->i", d, d), 1e-12)
+    rel = p[:, None, :] - a[None]
+    u = np.clip(np.einsum("ksj,sj->ks", rel, d) / L2, 0.0, 1.0)
+    foot = a[None] + u[..., None] * d[None]
+    return np.linalg.norm(p[:, None, :] - foot, axis=-1)
