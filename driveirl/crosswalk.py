@@ -57,35 +57,58 @@ def _distance_to_polygon(pts: np.ndarray, poly: np.ndarray) -> np.ndarray:
     return np.where(points_in_polygon(pts, poly), 0.0, _boundary_distance(pts, poly))
 
 
-def blocked_crosswalks(crosswalks, route: Route, agents: Agents, ego_width: float,
-                       cfg: CrosswalkConfig = CrosswalkConfig()) -> list[np.ndarray]:
-    """The crosswalk polygons the ego must not enter now (see the module docstring)."""
-    ped = np.flatnonzero(np.asarray(agents.valid, bool) & (np.asarray(agents.kind) == AgentKind.PEDESTRIAN)
-                         & (np.asarray(agents.v, float) >= cfg.walking_speed))
-    if not len(crosswalks) or ped.size == 0 or route is None or len(route.s) < 2:
-        return []
+@dataclass(frozen=True)
+class Crossing:
+    """A crosswalk the route crosses, where and in which direction (depends on the route only)."""
+
+    polygon: np.ndarray  # (K, 2) [m]
+    point: np.ndarray  # (2,) [m] the route centreline point in the middle of the crossing
+    heading: float  # [rad] the route's heading there
+
+
+def route_crossings(crosswalks, route: Route | None) -> tuple[Crossing, ...]:
+    """The crosswalks ``route`` crosses (compute once per route: it tests every centreline
+    vertex against every polygon)."""
+    if not len(crosswalks) or route is None or len(route.s) < 2:
+        return ()
     cl = np.asarray(route.centerline, float)
-    p_xy = np.asarray(agents.xy, float)[ped]
-    p_yaw, p_v = np.asarray(agents.yaw, float)[ped], np.asarray(agents.v, float)[ped]
     out = []
     for poly in crosswalks:
         poly = np.asarray(poly, float)
         inside = np.flatnonzero(points_in_polygon(cl, poly))
         if inside.size == 0:
             continue  # the route does not cross it
-        on = _distance_to_polygon(p_xy, poly) <= cfg.on_crosswalk_m
+        j = int(inside[inside.size // 2])
+        j0, j1 = max(j - 1, 0), min(j + 1, len(cl) - 1)
+        out.append(Crossing(poly, cl[j], float(np.arctan2(cl[j1, 1] - cl[j0, 1], cl[j1, 0] - cl[j0, 0]))))
+    return tuple(out)
+
+
+def blocked_crosswalks(crosswalks, route: Route, agents: Agents, ego_width: float,
+                       cfg: CrosswalkConfig = CrosswalkConfig(),
+                       crossings: tuple[Crossing, ...] | None = None) -> list[np.ndarray]:
+    """The crosswalk polygons the ego must not enter now (see the module docstring).
+    ``crossings``: :func:`route_crossings` of the same crosswalks and route, when cached."""
+    ped = np.flatnonzero(np.asarray(agents.valid, bool) & (np.asarray(agents.kind) == AgentKind.PEDESTRIAN)
+                         & (np.asarray(agents.v, float) >= cfg.walking_speed))
+    if ped.size == 0:
+        return []
+    if crossings is None:
+        crossings = route_crossings(crosswalks, route)
+    p_xy = np.asarray(agents.xy, float)[ped]
+    p_yaw, p_v = np.asarray(agents.yaw, float)[ped], np.asarray(agents.v, float)[ped]
+    out = []
+    for c in crossings:
+        on = _distance_to_polygon(p_xy, c.polygon) <= cfg.on_crosswalk_m
         if not on.any():
             continue
-        j = int(inside[inside.size // 2])  # the crossing point and the route's heading there
-        j0, j1 = max(j - 1, 0), min(j + 1, len(cl) - 1)
-        h = float(np.arctan2(cl[j1, 1] - cl[j0, 1], cl[j1, 0] - cl[j0, 0]))
-        rel = p_xy[on] - cl[j]
-        e = -rel[:, 0] * np.sin(h) + rel[:, 1] * np.cos(h)  # across the route, left > 0
-        e_dot = p_v[on] * np.sin(p_yaw[on] - h)
+        rel = p_xy[on] - c.point
+        e = -rel[:, 0] * np.sin(c.heading) + rel[:, 1] * np.cos(c.heading)  # across the route, left > 0
+        e_dot = p_v[on] * np.sin(p_yaw[on] - c.heading)
         near = np.abs(e) < 0.5 * ego_width + cfg.near_m
         toward = (e * e_dot < 0.0) & (np.abs(e_dot) >= cfg.approach_speed) & (np.abs(e) < cfg.approach_m)
         if np.any(near | toward):
-            out.append(poly)
+            out.append(c.polygon)
     return out
 
 

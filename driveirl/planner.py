@@ -37,7 +37,7 @@ import numpy as np
 import torch
 
 from driveirl.api import Agents, MapContext, PlannerInput, PlanResult, PlanStatus, Route, Trajectory
-from driveirl.crosswalk import CrosswalkConfig, blocked_crosswalks, enters_blocked
+from driveirl.crosswalk import CrosswalkConfig, blocked_crosswalks, enters_blocked, route_crossings
 from driveirl.generation import ProposalConfig, generate
 from driveirl.geometry import project_near, project_to_polyline
 from driveirl.prediction import LanePathCache, PredictionConfig, predict
@@ -147,6 +147,7 @@ class DriveIRLPlanner:
         self.route: Route | None = None
         self._lane_cache = LanePathCache()
         self._s_hint: float | None = None
+        self._crossings = None  # (route, crosswalks, route_crossings of them): per route
 
     # -------------------------------------------------------------------------- protocol
     def reset(self, map: MapContext, route: Route) -> None:
@@ -250,7 +251,10 @@ class DriveIRLPlanner:
         proposal stays out. Returns (blocked crosswalks, whether the rule narrowed the set)."""
         if self.crosswalk_cfg is None or map_ is None or not map_.crosswalks or not safe.any():
             return 0, False
-        blocked = blocked_crosswalks(map_.crosswalks, route, inp.agents, inp.ego.width, self.crosswalk_cfg)
+        if self._crossings is None or self._crossings[0] is not route or self._crossings[1] is not map_.crosswalks:
+            self._crossings = (route, map_.crosswalks, route_crossings(map_.crosswalks, route))
+        blocked = blocked_crosswalks(map_.crosswalks, route, inp.agents, inp.ego.width, self.crosswalk_cfg,
+                                     crossings=self._crossings[2])
         if not blocked:
             return 0, False
         mod = sres.modified
