@@ -13,8 +13,14 @@ lane."
   at t = 0 and move along their own predictions. IDM's maximum acceleration is the
   conservative ``accel_max`` (0.5 m/s^2) and a vehicle that is stopped now (v < ``stopped_v``)
   never speeds up (its acceleration is clipped to <= 0 over the whole horizon).
-  A vehicle off its centreline (e.g. mid lane change) keeps its lateral offset and heading
-  error at t = 0, blended linearly to zero over ``offset_blend_s``.
+  A vehicle off its centreline keeps its lateral offset and heading error at t = 0, blended
+  linearly to zero over ``offset_blend_s``, unless it is *changing lanes* (ours; the paper
+  does not say): drifting away from its centreline (offset >= ``lane_change_offset_m`` on the
+  side it moves to) at a lateral speed v sin(heading error) >= ``lane_change_vlat_mps``. Such a
+  vehicle keeps that lateral speed and heading error until its offset reaches one lane width
+  (the neighbouring centreline), then runs parallel to its path. SUMO keeps a changing vehicle
+  on its old lane until its centre crosses the lane boundary, so the fade-out alone predicted
+  a cutter going back to its old lane until it was half-way in (about 1 s late in cut_in).
 * Pedestrians, cyclists and vehicles with ``lane == -1``: constant velocity along their yaw.
 * Invalid (padding) slots get constant-velocity values and ``valid`` False (ignored downstream).
 
@@ -43,6 +49,8 @@ class PredictionConfig:
     stopped_v: float = 0.5  # [m/s] below this a vehicle is never predicted to speed up
     max_successors: int = 3  # [-] lanes chained after the current one
     offset_blend_s: float = 2.0  # [s] lateral offset / heading error fade-out time
+    lane_change_vlat_mps: float = 0.4  # [m/s] lateral speed away from the centreline of a lane changer (0: off)
+    lane_change_offset_m: float = 0.2  # [m] offset already reached on that side
     idm_dt: float = 0.2  # [s] internal IDM integration step (results interpolated onto t)
     ego_as_leader: bool = True  # the ego (constant speed) leads vehicles behind it on their path
     ego_leader_lateral: float = 1.5  # [m] |lateral| of the ego from a path to count as on it
@@ -314,7 +322,22 @@ def _predict_lane_vehicles(agents, map, t, cfg, ego, cache, idx, xy, yaw, v):
     dx0 = np.asarray(agents.xy, float)[idx, 0] - px[:, 0]
     dy0 = np.asarray(agents.xy, float)[idx, 1] - py[:, 0]
     dh0 = (np.asarray(agents.yaw, float)[idx] - ph[:, 0] + np.pi) % (2 * np.pi) - np.pi
-    xy[idx, :, 0] = px + dx0[:, None] * blend
-    xy[idx, :, 1] = py + dy0[:, None] * blend
-    yaw[idx] = (ph + dh0[:, None] * blend + np.pi) % (2 * np.pi) - np.pi
+    ox, oy, oh = dx0[:, None] * blend, dy0[:, None] * blend, dh0[:, None] * blend
+    if cfg.lane_change_vlat_mps > 0:
+        d0 = -np.sin(ph[:, 0]) * dx0 + np.cos(ph[:, 0]) * dy0  # [m] signed offset, left > 0
+        vlat = vv * np.sin(dh0)  # [m/s]
+        side = np.sign(vlat)
+        lc = (np.abs(vlat) >= cfg.lane_change_vlat_mps) & (d0 * side >= cfg.lane_change_offset_m)
+        if lc.any():
+            width = np.array([map.lanes[int(l)].width for l in uniq], float)[inv]
+            reach = np.maximum(width, np.abs(d0))[:, None]  # [m] the neighbouring centreline
+            d = np.minimum((d0 * side)[:, None] + np.abs(vlat)[:, None] * t[None, :], reach)
+            moving = (d < reach)[lc]
+            d = (d * side[:, None])[lc]
+            ox[lc] = -np.sin(ph[lc]) * d
+            oy[lc] = np.cos(ph[lc]) * d
+            oh[lc] = np.where(moving, dh0[lc, None], 0.0)
+    xy[idx, :, 0] = px + ox
+    xy[idx, :, 1] = py + oy
+    yaw[idx] = (ph + oh + np.pi) % (2 * np.pi) - np.pi
     v[idx] = V

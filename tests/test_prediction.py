@@ -102,15 +102,34 @@ def test_vehicle_continues_onto_successor():
     assert abs(pr.yaw[0, -1] - np.pi / 2) < 0.05
 
 
-def test_lateral_offset_blends_out():
+@pytest.mark.parametrize("y0, yaw0", [(0.8, -0.1), (0.8, 0.02), (0.1, 0.1)])
+def test_lateral_offset_blends_out(y0, yaw0):
+    """Drifting back, nearly parallel, or barely off the centreline: not a lane change."""
     m = make_map()
-    ag = agents([(V, 10.0, 0.8, 0.1, 8.0, 0, 10.0, 4.5)])
+    ag = agents([(V, 10.0, y0, yaw0, 8.0, 0, 10.0, 4.5)])
     pr = predict(ag, m, T)
-    np.testing.assert_allclose(pr.xy[0, 0], [10.0, 0.8], atol=1e-9)
-    assert pr.yaw[0, 0] == pytest.approx(0.1)
+    np.testing.assert_allclose(pr.xy[0, 0], [10.0, y0], atol=1e-9)
+    assert pr.yaw[0, 0] == pytest.approx(yaw0)
     cfg = PredictionConfig()
     after = T >= cfg.offset_blend_s
     np.testing.assert_allclose(pr.xy[0, after, 1], 0.0, atol=1e-9)
+
+
+def test_lane_changer_keeps_its_lateral_speed_into_the_next_lane():
+    """0.8 m left of A's centre heading 0.1 rad left at 8 m/s: lateral speed 8 sin(0.1) =
+    0.799 m/s, so it reaches C's centreline (3.5 m) after (3.5 - 0.8) / 0.799 = 3.38 s and
+    runs straight on there."""
+    m = make_map()
+    ag = agents([(V, 10.0, 0.8, 0.1, 8.0, 0, 10.0, 4.5)])
+    pr = predict(ag, m, T)
+    vlat = 8.0 * np.sin(0.1)
+    t_in = (3.5 - 0.8) / vlat
+    y_exp = np.minimum(0.8 + vlat * T, 3.5)
+    np.testing.assert_allclose(pr.xy[0, :, 1], y_exp, atol=1e-9)
+    np.testing.assert_allclose(pr.yaw[0, T < t_in], 0.1, atol=1e-12)
+    np.testing.assert_allclose(pr.yaw[0, T > t_in], 0.0, atol=1e-12)
+    off = predict(ag, m, T, PredictionConfig(lane_change_vlat_mps=0.0))
+    np.testing.assert_allclose(off.xy[0, T >= 2.0, 1], 0.0, atol=1e-9)  # the fade-out alone
 
 
 def test_ego_is_a_leader_for_vehicles_behind_it():
