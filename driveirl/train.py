@@ -143,6 +143,7 @@ class TrainConfig:
     # expert exceeds label_max_l2_m [m]
     label_max_end_m: float | None = None
     label_max_l2_m: float | None = None
+    label_filter_sources: tuple | None = None  # filter only these sources' samples (None: all)
     # acceleration augmentation of the train draws (0 = off): offset ~ U(-A, A) [m/s^2] on the
     # ego's current and 1 s history accelerations, with probability accel_aug_prob per draw;
     # accel_aug_kinematic: shift the history's speeds / positions consistently
@@ -178,6 +179,12 @@ class TrainConfig:
         for key, allowed in LABEL_CHOICES.items():
             if key in d and d[key] not in allowed:
                 raise ConfigError(f"{path}: field '{key}': expected one of {list(allowed)}, got {d[key]!r}")
+        v = d.get("label_filter_sources")
+        if v is not None:
+            if not isinstance(v, (list, tuple)) or not v or any(x not in ("sumo_expert", "ngsim") for x in v):
+                raise ConfigError(f"{path}: field 'label_filter_sources': expected a list of sources "
+                                  f"(sumo_expert, ngsim) or null, got {v!r}")
+            d["label_filter_sources"] = tuple(v)
         if "accel_aug_mps2" in d and d["accel_aug_mps2"] < 0:
             raise ConfigError(f"{path}: field 'accel_aug_mps2': must be >= 0")
         if "accel_aug_prob" in d and not 0.0 <= d["accel_aug_prob"] <= 1.0:
@@ -469,10 +476,17 @@ def subsample_windows(split: Split, n: int | None) -> Split:
 
 
 def label_filter_mask(split: Split, max_end_m: float | None = None,
-                      max_l2_m: float | None = None) -> np.ndarray:
+                      max_l2_m: float | None = None, sources=None) -> np.ndarray:
     """bool (S,): the samples the label filter keeps (label endpoint error <= max_end_m and
-    average L2 <= max_l2_m; None = no bound)."""
+    average L2 <= max_l2_m; None = no bound). ``sources``: only samples of these sources are
+    filtered, the others are all kept (None: every source)."""
     keep = np.ones(len(split.gt), bool)
+    if sources is not None:
+        if split.source is None:
+            raise RuntimeError("label_filter_sources needs the samples' sources")
+        exempt = ~np.isin(split.source, list(sources))
+        keep = label_filter_mask(split, max_end_m, max_l2_m) | exempt
+        return keep
     if max_end_m is not None:
         end = split.end if split.end is not None else np.full(len(split.gt), np.nan)
         if np.any(np.isnan(end)):
@@ -485,10 +499,10 @@ def label_filter_mask(split: Split, max_end_m: float | None = None,
 
 
 def apply_label_filter(split: Split, max_end_m: float | None = None,
-                       max_l2_m: float | None = None) -> tuple[Split, dict]:
+                       max_l2_m: float | None = None, sources=None) -> tuple[Split, dict]:
     """The split without the samples over the thresholds, and counts per source
     (samples, dropped, the mean L2 / endpoint error of the kept and of all samples)."""
-    keep = label_filter_mask(split, max_end_m, max_l2_m)
+    keep = label_filter_mask(split, max_end_m, max_l2_m, sources)
     src = split.source if split.source is not None else np.full(len(split.gt), "all")
     out = {}
     for s in sorted(set(src.tolist())):
@@ -850,8 +864,9 @@ def train(cfg: TrainConfig, log=print) -> dict:
     log(f"data: {json.dumps({k: v for k, v in stats.items() if k != 'per_source'})}")
     if cfg.label_max_end_m is not None or cfg.label_max_l2_m is not None:
         splits["train"], lf = apply_label_filter(splits["train"], cfg.label_max_end_m,
-                                                 cfg.label_max_l2_m)
+                                                 cfg.label_max_l2_m, cfg.label_filter_sources)
         stats["label_filter"] = {"max_end_m": cfg.label_max_end_m, "max_l2_m": cfg.label_max_l2_m,
+                                 "sources": cfg.label_filter_sources,
                                  "per_source": lf}
         stats["train_samples_kept"] = int(len(splits["train"].gt))
         stats["train_proj_l2_kept_m"] = (float(np.mean(splits["train"].l2))

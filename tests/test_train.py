@@ -105,6 +105,8 @@ def test_label_filter_drops_exactly_the_samples_over_the_threshold():
     # both: a sample must pass both
     np.testing.assert_array_equal(label_filter_mask(sp, 5.0, 1.0), [1, 1, 0, 0, 0, 1])
     np.testing.assert_array_equal(label_filter_mask(sp, None, None), np.ones(6, bool))
+    # only NGSIM filtered: the SUMO sample at 12 m is kept
+    np.testing.assert_array_equal(label_filter_mask(sp, 5.0, sources=("ngsim",)), [1, 1, 0, 1, 1, 1])
     kept, counts = apply_label_filter(sp, 5.0)
     np.testing.assert_array_equal(kept.l2, [0.2, 1.0, 3.0, 0.9])
     np.testing.assert_array_equal(kept.start, [0, 3, 12, 15])  # rows of the kept samples
