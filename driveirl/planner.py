@@ -10,6 +10,9 @@ One planning step (``plan``):
    then yielding at crosswalks in use (``crosswalk.py``, ours; ``crosswalk_yield=False`` turns
    it off): proposals that would enter a crosswalk a pedestrian is crossing are dropped, unless
    no proposal that passes the filter can stay out (too close to stop: the box checks decide).
+   Then (ours) the **projected TTC check** (``ttc_check.py``; ``ttc_check=False`` turns it
+   off): proposals reaching a state whose constant-velocity projection meets a road user
+   within 1 s (nuPlan's TTC, the takeover rule) are dropped unless none is left.
    Then (ours) **route keeping**: proposals that stray more than ``route_margin_m`` beyond the
    ego's current offset from the route centreline are dropped (unless none stays): a Dubins
    rejoin path with a large radius at a tight turn (the strip's U-turns) can leave the road, and
@@ -43,6 +46,7 @@ from driveirl.geometry import project_near, project_to_polyline
 from driveirl.prediction import LanePathCache, PredictionConfig, predict
 from driveirl.proposals import ProposalSet
 from driveirl.safety import SafetyConfig, safety_filter, select_fallback
+from driveirl.ttc_check import TTCCheckConfig, ttc_violations
 
 Scorer = Callable[[dict, ProposalSet], np.ndarray]
 
@@ -87,6 +91,8 @@ class DriveIRLPlanner:
         crosswalk_yield: bool = True,
         crosswalk_cfg: CrosswalkConfig | None = None,
         route_margin_m: float | None = 1.0,
+        ttc_check: bool = True,
+        ttc_check_cfg: TTCCheckConfig | None = None,
         feature_cfg=None,
         scorer: Scorer | None = None,
         agent_range_m: float = 120.0,
@@ -106,6 +112,7 @@ class DriveIRLPlanner:
         self.safety_cfg = safety_cfg or SafetyConfig()
         self.crosswalk_cfg = (crosswalk_cfg or CrosswalkConfig()) if crosswalk_yield else None
         self.route_margin_m = None if route_margin_m is None else float(route_margin_m)  # [m]
+        self.ttc_check_cfg = (ttc_check_cfg or TTCCheckConfig()) if ttc_check else None
         self.agent_range_m = float(agent_range_m)  # [m] road users farther than this are ignored
         self.scorer = scorer
         self.model = None
@@ -192,10 +199,14 @@ class DriveIRLPlanner:
             sres = safety_filter(proposals, predicted, ego.length, ego.width, self.safety_cfg)
             safe = sres.safe.copy()
             n_blocked, yielded = self._yield_at_crosswalks(inp, map_, route, sres, safe)
+            n_ttc = 0
+            if self.ttc_check_cfg is not None and safe.any():
+                n_ttc = _narrow(safe, ~ttc_violations(proposals, predicted, keep.size, ego.length,
+                                                       ego.width, self.ttc_check_cfg, rows=safe))
             n_strays = self._keep_to_route(route, proposals, s_hint, safe)
         else:
             safe = np.ones(P, bool)
-            n_blocked, yielded, n_strays = 0, False, 0
+            n_blocked, yielded, n_ttc, n_strays = 0, False, 0, 0
         timing["filter"] = (time.perf_counter() - t0) * 1e3
 
         # 4./5. features and scores of the eligible proposals
@@ -235,6 +246,7 @@ class DriveIRLPlanner:
             "safety_filter": self.use_safety_filter,
             "crosswalks_blocked": n_blocked,
             "crosswalk_yield": yielded,
+            "ttc_dropped": n_ttc,
             "route_strays_dropped": n_strays,
             "checkpoint": str(self.checkpoint_path) if self.checkpoint_path else None,
         }
