@@ -9,7 +9,7 @@ three right-turn TTC takeovers of paper_test (session 4) were all of this kind, 
 
 Rule. At the proposal's states t_k in (0, ``states_horizon_s``] (every ``states_step_s``), where
 the ego moves faster than ``moving_speed``, the ego box is projected along its heading at its
-speed, and every real road user whose centre is ahead (ego-frame x > 0) along its *predicted*
+speed, and every walker or cyclist (``kinds``) whose centre is ahead (ego-frame x > 0) along its *predicted*
 heading at its predicted speed, over tau = 0, ``projection_step_s``, .., ``bound_s``. A proposal
 *violates* when some projected pair overlaps (the separating-axis test of
 ``driveirl.geometry``). The planner drops violating proposals from the safe set unless none is
@@ -21,6 +21,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from driveirl.api import AgentKind
 from driveirl.geometry import box_corners, boxes_overlap
 from driveirl.proposals import PredictedAgents, ProposalSet
 
@@ -32,6 +33,10 @@ class TTCCheckConfig:
     states_horizon_s: float = 2.0  # [s] the proposal's states checked: t_k in (0, this]
     states_step_s: float = 0.2  # [s] every this often
     moving_speed: float = 0.1  # [m/s] the metric's "ego moves"
+    # road users checked: walkers and cyclists. With vehicles too, on paper_dev's turn_left/1 the
+    # ego, creeping into a left turn, braked for the straight projection of an oncoming car and
+    # stopped with its nose in the oncoming lane, where the next car hit it (TTC -> collision).
+    kinds: tuple[int, ...] = (int(AgentKind.PEDESTRIAN), int(AgentKind.CYCLIST))
 
 
 def ttc_violations(proposals: ProposalSet, predicted: PredictedAgents, n_agents: int,
@@ -52,7 +57,7 @@ def ttc_violations(proposals: ProposalSet, predicted: PredictedAgents, n_agents:
     stride = max(int(round(cfg.states_step_s / dt)), 1)
     ks = np.arange(stride, len(t), stride)
     ks = ks[t[ks] <= cfg.states_horizon_s + 1e-9]
-    ok_agent = np.asarray(predicted.valid[:n], bool)
+    ok_agent = np.asarray(predicted.valid[:n], bool) & np.isin(predicted.kind[:n], cfg.kinds)
     if ks.size == 0 or not ok_agent.any():
         return out
     ai = np.flatnonzero(ok_agent)

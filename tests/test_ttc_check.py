@@ -1,4 +1,6 @@
 """The projected TTC check on synthetic scenes with hand-computed contacts."""
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -8,6 +10,7 @@ from driveirl.ttc_check import TTCCheckConfig, ttc_violations
 
 T = np.round(np.arange(81) * 0.1, 10)
 EGO_L, EGO_W = 4.8, 1.8
+CARS = TTCCheckConfig(kinds=(int(AgentKind.VEHICLE),))  # the default checks walkers and cyclists only
 
 
 def straight(v):
@@ -34,8 +37,9 @@ def test_stopped_car_ahead_hand_computed(x_lead, expected):
     """Ego at 10 m/s; a stopped 4.5 m car. At the last checked state (t = 2 s) the ego front is
     at 20 + 2.4 = 22.4 m and covers 10 m within the 1 s bound: contact when the car's rear,
     x_lead - 2.25, is at most 32.4 m, i.e. x_lead <= 34.65 m (touching counts)."""
-    out = ttc_violations(straight(10.0), agents([(x_lead, 0.0, 0.0, 0.0, 4.5, 1.8)]), 1, EGO_L, EGO_W)
-    assert out.tolist() == [expected]
+    car = agents([(x_lead, 0.0, 0.0, 0.0, 4.5, 1.8)])
+    assert ttc_violations(straight(10.0), car, 1, EGO_L, EGO_W, CARS).tolist() == [expected]
+    assert ttc_violations(straight(10.0), car, 1, EGO_L, EGO_W).tolist() == [False]  # not checked by default
 
 
 def test_walker_crossing_the_straight_projection():
@@ -52,21 +56,22 @@ def test_walker_crossing_the_straight_projection():
 def test_standing_ego_rows_behind_and_stop_lines_are_not_checked():
     close = (8.0, 0.0, 0.0, 0.0, 4.5, 1.8)  # 3.35 m ahead of the ego front
     # a standing ego never violates (the metric's TTC needs v > 0.1 m/s)
-    assert ttc_violations(straight(0.05), agents([close]), 1, EGO_L, EGO_W).tolist() == [False]
+    assert ttc_violations(straight(0.05), agents([close]), 1, EGO_L, EGO_W, CARS).tolist() == [False]
     # a car behind the ego closing in (3 vs 1 m/s; 1.35 m apart at t = 2 s): its centre is not ahead
     behind = agents([(-10.0, 0.0, 0.0, 3.0, 4.5, 1.8)])
-    assert ttc_violations(straight(1.0), behind, 1, EGO_L, EGO_W).tolist() == [False]
+    assert ttc_violations(straight(1.0), behind, 1, EGO_L, EGO_W, CARS).tolist() == [False]
     # rows past n_agents are the prediction's stop-line boxes: not road users
     pred = agents([(-40.0, 0.0, 0.0, 0.0, 4.5, 1.8), close])
-    assert ttc_violations(straight(5.0), pred, 1, EGO_L, EGO_W).tolist() == [False]
-    assert ttc_violations(straight(5.0), pred, 2, EGO_L, EGO_W).tolist() == [True]
+    assert ttc_violations(straight(5.0), pred, 1, EGO_L, EGO_W, CARS).tolist() == [False]
+    assert ttc_violations(straight(5.0), pred, 2, EGO_L, EGO_W, CARS).tolist() == [True]
 
 
 def test_bound_and_horizon_settings():
     pred = agents([(40.0, 0.0, 0.0, 0.0, 4.5, 1.8)])  # car rear at 37.75 m
     # 10 m/s: at t = 2 s the gap is 15.35 m; a 2 s bound covers 20 m
-    assert ttc_violations(straight(10.0), pred, 1, EGO_L, EGO_W).tolist() == [False]
-    assert ttc_violations(straight(10.0), pred, 1, EGO_L, EGO_W, TTCCheckConfig(bound_s=2.0)).tolist() == [True]
+    assert ttc_violations(straight(10.0), pred, 1, EGO_L, EGO_W, CARS).tolist() == [False]
+    longer = dataclasses.replace(CARS, bound_s=2.0)
+    assert ttc_violations(straight(10.0), pred, 1, EGO_L, EGO_W, longer).tolist() == [True]
     # checking states up to 3 s: the gap at 3 s is 5.35 m
-    assert ttc_violations(straight(10.0), pred, 1, EGO_L, EGO_W,
-                          TTCCheckConfig(states_horizon_s=3.0)).tolist() == [True]
+    later = dataclasses.replace(CARS, states_horizon_s=3.0)
+    assert ttc_violations(straight(10.0), pred, 1, EGO_L, EGO_W, later).tolist() == [True]
