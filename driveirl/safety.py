@@ -25,7 +25,7 @@ prediction (constant velocity): they cannot be assumed to brake for the ego.
 
 Check 1 (the paper's). Distance from the modified ego's front bumper to the road user ahead
 (:func:`driveirl.ahead.track_ahead`, corridor half width ego_width / 2 + ``lateral_margin``)
-never below ``min_gap`` (1.5 m) at any time step of the horizon, t = 0 included.
+never below ``min_gap`` (1.5 m) at any time step of the horizon after t = 0.
 
 Check 2 (ours, a collision backstop for what a track-ahead test does not see: crossing
 pedestrians, side impacts). No oriented-box overlap between the modified ego and any road user
@@ -37,6 +37,11 @@ pedestrian walking past 1 m in front of a car waiting at a crosswalk, or a car m
 standing ego, is not something the ego can avoid by braking; counting it rejected every
 proposal, stopping included, exactly while the ego waited (takeovers for "no safe proposal" at
 crosswalks). Approaching too close is still caught: the gap shrinks while the ego moves.
+The present state (t = 0) is not checked either (ours, ``check_now=False``): it is the same
+for every proposal, so it cannot tell them apart. Judging it rejected every proposal, stopping
+included, when the ego had crept to 1.497 m behind a car at 0.08 m/s (a "no safe proposal"
+takeover in paper_test's start_from_stop/000); from t = 0.1 s on, the proposals that keep
+closing in are still rejected and the ones that stop are not.
 
 Followers are left out of both checks: a vehicle or cyclist that at t = 0 is behind the ego
 (centre behind the ego's centre), laterally overlapping it and heading the same way (within
@@ -80,6 +85,7 @@ class SafetyConfig:
     ignore_followers: bool = True  # do not count a follower running into the ego (check 2)
     follower_yaw: float = np.pi / 4  # [rad] heading difference for a follower
     stopped_speed: float = 0.05  # [m/s] time steps with the modified ego at most this fast are not checked
+    check_now: bool = False  # check t = 0 too (the same state for every proposal)
 
 
 @dataclass(frozen=True)
@@ -275,6 +281,8 @@ def safety_filter(
     ah = track_ahead(mod.xy, mod.yaw, ego_length, ego_width, checked,
                      lateral_margin=cfg.lateral_margin, max_range=cfg.gap_range, pre=pre)
     moving = mod.v > cfg.stopped_speed  # (P, T): a standing ego is not at fault
+    if not cfg.check_now and T:
+        moving[:, 0] = False  # the present is no choice
     min_gap = np.where(moving, ah.gap, np.inf).min(axis=1) if T else np.full(P, np.inf)
     # at most min_gap: how deep a proposal runs into the box ahead is the overlap term's business
     # (a negative gap rewarded driving through an obstacle over stopping in it)

@@ -147,6 +147,17 @@ def test_a_standing_ego_is_not_at_fault():
     assert not safety_filter(moving, lead, EGO_L, EGO_W).safe[0]
 
 
+def test_the_present_state_is_not_judged():
+    """Creeping at 0.3 m/s, 1.4 m behind a stopped car: braking at 5 m/s^2 stops within
+    0.06 s (0.009 m), before the next step, so it is safe; keeping the speed closes in and is
+    not. Judging t = 0 as well (the same 1.4 m for every proposal) rejects both."""
+    p = proposals(0.3, [-5.0, 0.0])
+    lead = stationary(EGO_L / 2 + 1.4 + 2.0, 0.0, p.t)
+    assert safety_filter(p, lead, EGO_L, EGO_W).safe.tolist() == [True, False]
+    now = SafetyConfig(check_now=True)
+    assert safety_filter(p, lead, EGO_L, EGO_W, now).safe.tolist() == [False, False]
+
+
 def test_box_check_catches_crossing_pedestrian():
     p = proposals(10.0, [0.0, -5.0])
     t = p.t
