@@ -223,8 +223,12 @@ def _predict_lane_vehicles(agents, map, t, cfg, ego, cache, idx, xy, yaw, v):
     bases = np.asarray(bases)[inv]  # (M,)
     plen = np.asarray(lengths)[inv]
     end_h = np.array([p.heading[-1] for p in paths])[inv]
+    start_h = np.array([p.heading[0] for p in paths])[inv]
 
-    s0 = np.clip(np.asarray(agents.lane_s, float)[idx], 0.0, None)  # on the agent's own path
+    # on the agent's own path; < 0 when the box centre is still behind the lane's start (SUMO's
+    # lane position is the front bumper: a 12 m bus is 6 m into its new lane before its centre
+    # is): that part runs straight back along the path's first heading
+    s0 = np.asarray(agents.lane_s, float)[idx]
     vv = np.maximum(np.asarray(agents.v, float)[idx], 0.0)
     length = np.asarray(agents.length, float)[idx]
 
@@ -311,12 +315,22 @@ def _predict_lane_vehicles(agents, map, t, cfg, ego, cache, idx, xy, yaw, v):
     V = V[:, i0] * (1.0 - w) + V[:, i1] * w
 
     # --- positions along the lane paths ------------------------------------------------------
-    sc = np.minimum(S, plen[:, None])
-    over = S - sc  # beyond the path's end: straight on
-    g = bases[:, None] + sc
-    px = np.interp(g, gs, gx) + over * np.cos(end_h)[:, None]
-    py = np.interp(g, gs, gy) + over * np.sin(end_h)[:, None]
-    ph = np.interp(g, gs, gh)
+    def on_path(sq):  # points at arc positions sq (M, T); straight on beyond either end
+        sc = np.clip(sq, 0.0, plen[:, None])
+        over = sq - sc  # beyond the path's end (> 0) or before its start (< 0)
+        h_out = np.where(over < 0.0, start_h[:, None], end_h[:, None])
+        g = bases[:, None] + sc
+        return (np.interp(g, gs, gx) + over * np.cos(h_out),
+                np.interp(g, gs, gy) + over * np.sin(h_out))
+
+    # Both ends of the box on the path, the heading along the chord between them: a long
+    # vehicle in a curve keeps its rear in its lane (the tangent at the centre swung a 12 m
+    # bus's rear 2.4 m into the next lane as it entered a curved pocket lane)
+    half = 0.5 * length[:, None]
+    xr, yr = on_path(S - half)
+    xf, yf = on_path(S + half)
+    px, py = 0.5 * (xr + xf), 0.5 * (yr + yf)
+    ph = np.arctan2(yf - yr, xf - xr)
     # offset of the actual pose from the path at t = 0, faded out linearly
     blend = np.clip(1.0 - t / max(cfg.offset_blend_s, 1e-6), 0.0, 1.0)[None, :]
     dx0 = np.asarray(agents.xy, float)[idx, 0] - px[:, 0]

@@ -97,7 +97,9 @@ def test_vehicle_continues_onto_successor():
     pr = predict(ag, m, T)
     b = m.lanes[1].centerline
     _, lat, _ = project_to_polyline(pr.xy[0, 20:], b)  # after 2 s it is on B
-    assert np.max(np.abs(lat)) < 0.05
+    # both box ends on the path: the centre lies inside the R = 20 m arc by the sagitta
+    # L^2 / (8 R) = 0.127 m of the 4.5 m chord, and on the path again where B runs straight
+    assert np.max(np.abs(lat)) < 4.5 ** 2 / (8 * 20.0) + 0.02
     assert pr.xy[0, -1, 1] > 20.0  # it turned north
     assert abs(pr.yaw[0, -1] - np.pi / 2) < 0.05
 
@@ -175,3 +177,20 @@ def test_red_stop_line_becomes_a_stationary_box():
     assert run("y", 30.0).valid.sum() == 1
     assert run("y", 2.4 + 10.0).valid.sum() == 0
     assert run("r", -5.0).valid.sum() == 0  # already past it
+
+
+def test_long_vehicle_entering_a_curve_keeps_its_rear_in_lane():
+    """A 12 m bus, 2.5 m wide, whose front is 1 m into the left-turning lane B (its centre 5 m
+    before B's start, lane_s = -5), at 7 m/s. Both box ends stay on the path, so its rear
+    corners never swing right of the lane edge at y = -1.25 - 0.5 (B turns left, the rear
+    cuts inside); the centre starts exactly where it is (no snap to the lane start)."""
+    m = make_map()
+    ag = agents([(V, 95.0, 0.0, 0.0, 7.0, 1, -5.0, 12.0)])
+    ag = Agents(**{**ag.__dict__, "width": np.array([2.5])})
+    pr = predict(ag, m, T)
+    np.testing.assert_allclose(pr.xy[0, 0], [95.0, 0.0], atol=1e-6)
+    from driveirl.geometry import box_corners
+    corners = box_corners(pr.xy[0, :31], pr.yaw[0, :31], 12.0, 2.5)  # (31, 4, 2) FL FR RR RL
+    rear_right = corners[:, 2]
+    on_a = rear_right[:, 0] <= 100.0  # still beside lane A (y = 0 centre, 3.5 m wide)
+    assert np.all(rear_right[on_a, 1] >= -1.25 - 1e-6)
