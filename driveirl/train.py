@@ -481,12 +481,6 @@ def label_filter_mask(split: Split, max_end_m: float | None = None,
     average L2 <= max_l2_m; None = no bound). ``sources``: only samples of these sources are
     filtered, the others are all kept (None: every source)."""
     keep = np.ones(len(split.gt), bool)
-    if sources is not None:
-        if split.source is None:
-            raise RuntimeError("label_filter_sources needs the samples' sources")
-        exempt = ~np.isin(split.source, list(sources))
-        keep = label_filter_mask(split, max_end_m, max_l2_m) | exempt
-        return keep
     if max_end_m is not None:
         end = split.end if split.end is not None else np.full(len(split.gt), np.nan)
         if np.any(np.isnan(end)):
@@ -495,6 +489,10 @@ def label_filter_mask(split: Split, max_end_m: float | None = None,
         keep &= end <= max_end_m
     if max_l2_m is not None:
         keep &= split.l2 <= max_l2_m
+    if sources is not None:
+        if split.source is None:
+            raise RuntimeError("label_filter_sources needs the samples' sources")
+        keep |= ~np.isin(split.source, list(sources))
     return keep
 
 
