@@ -135,6 +135,11 @@ def test_label_filter_config_validation(tmp_path):
     f.write_text("label_max_end_m: -1\n")
     with pytest.raises(ConfigError, match="label_max_end_m"):
         TrainConfig.load(f)
+    f.write_text("label_filter_sources: [waymo]\n")
+    with pytest.raises(ConfigError, match="label_filter_sources"):
+        TrainConfig.load(f)
+    f.write_text("label_filter_sources: [ngsim]\n")
+    assert TrainConfig.load(f).label_filter_sources == ("ngsim",)
     f.write_text("accel_aug_prob: 1.5\n")
     with pytest.raises(ConfigError, match="accel_aug_prob"):
         TrainConfig.load(f)
