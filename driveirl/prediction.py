@@ -209,7 +209,7 @@ def _predict_lane_vehicles(agents, map, t, cfg, ego, cache, idx, xy, yaw, v):
 
     # Concatenate the distinct paths onto one abscissa so one np.interp serves every agent.
     bases, lengths = [], []
-    gx, gy, gh, gs = [], [], [], []
+    gx, gy, gs = [], [], []
     base = 0.0
     for p in paths:
         bases.append(base)
@@ -217,9 +217,8 @@ def _predict_lane_vehicles(agents, map, t, cfg, ego, cache, idx, xy, yaw, v):
         gs.append(base + p.s)
         gx.append(p.xy[:, 0])
         gy.append(p.xy[:, 1])
-        gh.append(p.heading)
         base += p.s[-1] + 10.0
-    gs, gx, gy, gh = (np.concatenate(a) for a in (gs, gx, gy, gh))
+    gs, gx, gy = (np.concatenate(a) for a in (gs, gx, gy))
     bases = np.asarray(bases)[inv]  # (M,)
     plen = np.asarray(lengths)[inv]
     end_h = np.array([p.heading[-1] for p in paths])[inv]
