@@ -80,7 +80,8 @@ from scipy.signal import savgol_filter
 
 from driveirl.ahead import clipped_x_range
 from driveirl.runlog import MODE_PLANNER, RunLog
-from driveirl.geometry import box_corners, boxes_overlap, interpolate_polyline, project_to_polyline, wrap_angle
+from driveirl.geometry import (box_corners, boxes_overlap, interpolate_polyline, project_to_polyline,
+                               projected_contact, wrap_angle)
 
 # ---- thresholds ---------------------------------------------------------------------------
 OFFROAD_THRESHOLD_M = 0.3  # [m] nuPlan drivable_area_compliance max_violation_threshold
@@ -215,20 +216,13 @@ def min_ttc(
     if ti.size == 0:
         return ttc, math.inf
 
-    def rep(x):  # (P,) -> (P, K)
-        return np.repeat(np.asarray(x)[:, None], n_k, 1)
-
     first = np.full(ti.size, np.inf)
     chunk = max(1, _TTC_CHUNK_BOXES // n_k)
     for p0 in range(0, ti.size, chunk):
         t_, n_ = ti[p0 : p0 + chunk], ni[p0 : p0 + chunk]
-        eyaw, ayaw = log.ego_yaw[t_], log.agents_yaw[t_, n_]  # (P,)
-        ed = (log.ego_v[t_, None] * tk)[..., None] * np.stack([np.cos(eyaw), np.sin(eyaw)], -1)[:, None, :]
-        ad = (log.agents_v[t_, n_, None] * tk)[..., None] * np.stack([np.cos(ayaw), np.sin(ayaw)], -1)[:, None, :]
-        ec = box_corners(log.ego_xy[t_, None, :] + ed, rep(eyaw), log.ego_length, log.ego_width)
-        ac = box_corners(log.agents_xy[t_, n_, None, :] + ad, rep(ayaw),
-                         rep(log.agents_length[t_, n_]), rep(log.agents_width[t_, n_]))
-        hit = boxes_overlap(ec, ac)  # (P, K)
+        hit = projected_contact(log.ego_xy[t_], log.ego_yaw[t_], log.ego_v[t_], log.ego_length, log.ego_width,
+                                log.agents_xy[t_, n_], log.agents_yaw[t_, n_], log.agents_v[t_, n_],
+                                log.agents_length[t_, n_], log.agents_width[t_, n_], tk)  # (P, K)
         first[p0 : p0 + chunk] = np.where(hit.any(-1), tk[np.argmax(hit, axis=-1)], np.inf)
     np.minimum.at(ttc, ti, first)
     return ttc, float(ttc.min())

@@ -23,7 +23,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from driveirl.api import AgentKind, Agents, Route
-from driveirl.geometry import point_segment_distance
+from driveirl.geometry import box_corners, point_segment_distance
 
 
 @dataclass(frozen=True)
@@ -123,10 +123,8 @@ def enters_blocked(polys, xy: np.ndarray, yaw: np.ndarray, v: np.ndarray, ego_le
     out = np.zeros(P, bool)
     if not polys or P == 0:
         return out
-    c, s = np.cos(yaw), np.sin(yaw)
-    hl, hw = 0.5 * ego_length, 0.5 * ego_width
-    front = np.stack([xy + np.stack([hl * c - q * hw * s, hl * s + q * hw * c], -1) for q in (-1.0, 0.0, 1.0)],
-                     axis=2)  # (P, T, 3, 2)
+    fl, fr = np.moveaxis(box_corners(xy, yaw, ego_length, ego_width)[..., :2, :], -2, 0)  # (P, T, 2)
+    front = np.stack([fr, 0.5 * (fl + fr), fl], axis=2)  # (P, T, 3, 2): right, bumper centre, left
     moving = v > stopped_speed
     for poly in polys:
         f0 = front[:1, 0, 1]  # (1, 2): the front bumper centre now

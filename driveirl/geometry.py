@@ -320,3 +320,20 @@ def point_segment_distance(p: np.ndarray, a: np.ndarray, b: np.ndarray) -> np.nd
     u = np.clip(np.einsum("ksj,sj->ks", rel, d) / L2, 0.0, 1.0)
     foot = a[None] + u[..., None] * d[None]
     return np.linalg.norm(p[:, None, :] - foot, axis=-1)
+
+
+def projected_contact(a_xy, a_yaw, a_v, a_length, a_width, b_xy, b_yaw, b_v, b_length, b_width,
+                      taus: np.ndarray) -> np.ndarray:
+    """(C, Tau) bool: C pairs of boxes, each moved at constant speed along its heading (xy (C, 2)
+    [m], yaw, v [m/s], length, width (C,) or scalars), overlap or touch after tau (Tau,) [s]:
+    the constant-velocity projection of nuPlan's TTC, shared by the metric and the planner."""
+    taus = np.asarray(taus, float)
+
+    def corners(xy, yaw, v, length, width):
+        yaw = np.asarray(yaw, float)
+        u = np.stack([np.cos(yaw), np.sin(yaw)], -1)  # (C, 2)
+        pos = np.asarray(xy, float)[:, None, :] + (np.asarray(v, float)[:, None] * taus)[..., None] * u[:, None, :]
+        rep = np.repeat(yaw[:, None], taus.size, 1)
+        return box_corners(pos, rep, np.asarray(length, float)[..., None], np.asarray(width, float)[..., None])
+
+    return boxes_overlap(corners(a_xy, a_yaw, a_v, a_length, a_width), corners(b_xy, b_yaw, b_v, b_length, b_width))

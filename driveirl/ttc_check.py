@@ -11,8 +11,8 @@ Rule. At the proposal's states t_k in (0, ``states_horizon_s``] (every ``states_
 the ego moves faster than ``moving_speed``, the ego box is projected along its heading at its
 speed, and every walker or cyclist (``kinds``) whose centre is ahead (ego-frame x > 0) along its *predicted*
 heading at its predicted speed, over tau = 0, ``projection_step_s``, .., ``bound_s``. A proposal
-*violates* when some projected pair overlaps (the separating-axis test of
-``driveirl.geometry``). The planner drops violating proposals from the safe set unless none is
+*violates* when some projected pair overlaps (``driveirl.geometry.projected_contact``, the
+projection the TTC metric uses). The planner drops violating proposals from the safe set unless none is
 left (``planner._narrow``). Pure numpy over proposals x states x road users x tau.
 """
 from __future__ import annotations
@@ -22,7 +22,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from driveirl.api import AgentKind
-from driveirl.geometry import box_corners, boxes_overlap
+from driveirl.geometry import projected_contact
 from driveirl.proposals import PredictedAgents, ProposalSet
 
 
@@ -84,15 +84,8 @@ def ttc_violations(proposals: ProposalSet, predicted: PredictedAgents, n_agents:
     if p_i.size == 0:
         return out
 
-    def along(xy, yaw, v):  # (C, 2), (C,), (C,) -> positions (C, Tau, 2)
-        u = np.stack([np.cos(yaw), np.sin(yaw)], -1)
-        return xy[:, None, :] + (v[:, None] * taus[None, :])[..., None] * u[:, None, :]
-
-    rep = lambda x: np.repeat(np.asarray(x)[:, None], taus.size, 1)
-    e_yaw = eyaw[p_i, k_i]
-    a_yaw = ayaw[n_i, k_i]
-    ec = box_corners(along(exy[p_i, k_i], e_yaw, ev[p_i, k_i]), rep(e_yaw), ego_length, ego_width)
-    ac = box_corners(along(axy[n_i, k_i], a_yaw, av[n_i, k_i]), rep(a_yaw), rep(alen[n_i]), rep(awid[n_i]))
-    hit = boxes_overlap(ec, ac).any(axis=-1)  # (C,)
+    hit = projected_contact(exy[p_i, k_i], eyaw[p_i, k_i], ev[p_i, k_i], ego_length, ego_width,
+                            axy[n_i, k_i], ayaw[n_i, k_i], av[n_i, k_i], alen[n_i], awid[n_i],
+                            taus).any(axis=-1)  # (C,)
     out[sel[np.unique(p_i[hit])]] = True
     return out
