@@ -68,9 +68,11 @@ class PairResult:
     # time series (not in the JSON): simulated follower front x [m, data frame] and speed [m/s]
     x_sim: np.ndarray | None = None
     v_sim: np.ndarray | None = None
+    # the simulated ego's EgoState at every sample (map frame of :func:`scene`; not in the JSON)
+    ego_states: tuple | None = None
 
     def to_json(self) -> dict:
-        return {k: v for k, v in self.__dict__.items() if k not in ("x_sim", "v_sim")}
+        return {k: v for k, v in self.__dict__.items() if k not in ("x_sim", "v_sim", "ego_states")}
 
 
 def scene(pair: Pair, speed_limit_mps: float = SPEED_LIMIT_MPS):
@@ -116,8 +118,10 @@ def follow_plan(ego: EgoState, traj: Trajectory, t_next: float) -> EgoState:
 
 
 def replay_pair(pair: Pair, planner, speed_limit_mps: float = SPEED_LIMIT_MPS,
-                keep_series: bool = False) -> PairResult:
-    """Drive ``planner`` as the follower of ``pair`` in closed loop; see the module doc."""
+                keep_series: bool = False, keep_states: bool = False) -> PairResult:
+    """Drive ``planner`` as the follower of ``pair`` in closed loop; see the module doc.
+    ``keep_series``: keep the front-x / speed series; ``keep_states``: keep every EgoState
+    (the rollouts of the trainer's ``rollout_aug``)."""
     origin, ctx, route = scene(pair, speed_limit_mps)
     n = pair.n
     lf = float(pair.follower_length)
@@ -130,7 +134,9 @@ def replay_pair(pair: Pair, planner, speed_limit_mps: float = SPEED_LIMIT_MPS,
     v_sim = np.empty(n)
     plan_ms = []
     statuses: dict[str, int] = {}
+    states = []
     for k in range(n):
+        states.append(ego)
         # the ego's progress along +x (the road is straight; lateral drift does not count)
         x_front[k] = ego.x + math.cos(ego.yaw) * lf / 2.0 + origin
         v_sim[k] = ego.v
@@ -156,7 +162,8 @@ def replay_pair(pair: Pair, planner, speed_limit_mps: float = SPEED_LIMIT_MPS,
         first_collision_t_s=float(hit[0] * DT_S) if hit.size else None,
         real_min_gap_m=float(pair.net_gap.min()), mean_plan_ms=float(np.mean(plan_ms)) if plan_ms else 0.0,
         statuses=statuses, mean_lag_m=float(np.mean(pair.x_follower - x_front)),
-        x_sim=x_front if keep_series else None, v_sim=v_sim if keep_series else None)
+        x_sim=x_front if keep_series else None, v_sim=v_sim if keep_series else None,
+        ego_states=tuple(states) if keep_states else None)
 
 
 def _idm_fast_ok(planner) -> bool:

@@ -158,6 +158,12 @@ class TrainConfig:
     label_set: str = "safe"
     projection: str = "l2"
     demo: str = "projection"
+    # closed-loop rollout augmentation of the NGSIM train pairs (a DAgger round; None = off):
+    # {planner: NAME, options: {...}}: the planner drives each train pair as in eval-cf and
+    # every window gets one more sample whose ego state and 1 s history are the rollout's at t0
+    # (the leader and the human's future unchanged), so the label is the safe candidate that
+    # best rejoins the human from where the policy actually is
+    rollout_aug: dict | None = None
 
     @staticmethod
     def load(path: str | Path, overrides: dict | None = None) -> "TrainConfig":
@@ -185,6 +191,12 @@ class TrainConfig:
                 raise ConfigError(f"{path}: field 'label_filter_sources': expected a list of sources "
                                   f"(sumo_expert, ngsim) or null, got {v!r}")
             d["label_filter_sources"] = tuple(v)
+        v = d.get("rollout_aug")
+        if v is not None and not (isinstance(v, dict) and isinstance(v.get("planner"), str)
+                                  and isinstance(v.get("options", {}), dict)
+                                  and set(v) <= {"planner", "options"}):
+            raise ConfigError(f"{path}: field 'rollout_aug': expected a mapping with 'planner' (a name) "
+                              f"and optional 'options' (a mapping), got {v!r}")
         if "accel_aug_mps2" in d and d["accel_aug_mps2"] < 0:
             raise ConfigError(f"{path}: field 'accel_aug_mps2': must be >= 0")
         if "accel_aug_prob" in d and not 0.0 <= d["accel_aug_prob"] <= 1.0:
@@ -361,6 +373,37 @@ def window_sample(demo, pcfg, fcfg, pred_cfg, safety_cfg, ego=None, inp=None, la
             "l2_all": dmin_all, "accel": acc, "end": end, "cand_l2": cand.astype(np.float16)}
 
 
+# ------------------------------------------------------------------------------ rollouts
+
+ROLLOUT_DRAW = 1000  # draw index of a rollout sample in a shard's rows (pose draws are 0..K-1)
+
+
+def rollout_scenes(pair, demos, planner) -> list:
+    """The scene of each NGSIM window of ``pair`` with the ego where ``planner`` drives it.
+
+    ``planner`` replays the whole pair in closed loop exactly as ``driveirl eval-cf`` does
+    (:func:`driveirl.carfollow.replay_pair`); at each window's t0 the ego state and its 1 s
+    history are replaced by the rollout's (moved from eval-cf's frame to the log's, times
+    those of the demonstration), while the leader and the expert future stay the human's.
+    """
+    from driveirl import carfollow
+
+    res = carfollow.replay_pair(pair, planner, keep_states=True)
+    origin, _, _ = carfollow.scene(pair)
+    states = res.ego_states
+    n_hist = int(round(carfollow.HISTORY_S / carfollow.DT_S))
+    out = []
+    for d in demos:
+        k, t0 = int(d.k0), float(d.scene.t)
+
+        def moved(e, _k=k, _t0=t0):
+            return replace(e, x=float(e.x + origin), t=_t0 + float(e.t - states[_k].t))
+
+        hist = tuple(moved(e) for e in states[max(k - n_hist, 0):k])
+        out.append(replace(d.scene, ego=moved(states[k]), ego_history=hist))
+    return out
+
+
 # ------------------------------------------------------------------------------ shards
 
 def _load_source_log(job):
@@ -397,14 +440,24 @@ def compute_shard(job: dict) -> dict:
     noise = AUG_NOISE[job["augment"]]
     acc = job.get("accel_aug")
     draws = int(job["draws"])
+    rolled = None
+    if job.get("rollout"):
+        from driveirl.registry import make_planner
+        from driveirl.data.ngsim import load_pairs
+
+        pair = {p.pair_id: p for p in load_pairs(job.get("path"))}[job["pair_id"]]
+        rolled = rollout_scenes(pair, demos, make_planner(job["rollout"]["planner"],
+                                                          job["rollout"].get("options")))
     feats: dict[str, list] = {}
     cand_l2 = []
     rows = []
     skipped = {"no_safe": 0}
-    for d in demos:
+    for i, d in enumerate(demos):
         for j in range(draws):
             inp = d.scene
-            if job["augmented"]:
+            if rolled is not None:
+                inp, j = rolled[i], ROLLOUT_DRAW + j
+            elif job["augmented"]:
                 rng = np.random.default_rng([job["seed"], _u32(job["scenario_id"]), d.k0, j])
                 inp = replace(inp, ego=perturb_ego(d.scene.ego, rng, noise))
                 if acc:
@@ -433,7 +486,7 @@ def compute_shard(job: dict) -> dict:
     np.savez(tmp, **arrays)
     tmp.replace(out)
     meta = {"scenario_id": job["scenario_id"], "source": job["source"], "split": job["split"],
-            "windows": len(demos), "draws": draws, "skipped": skipped,
+            "windows": len(demos), "draws": draws, "skipped": skipped, "rollout": rolled is not None,
             "tags": {str(k): list(v) for k, v in tags.items()}}
     Path(str(out) + ".json").write_text(json.dumps(meta))
     return meta
@@ -750,7 +803,33 @@ def build_jobs(cfg: TrainConfig, log=print) -> tuple[list[dict], dict]:
             key = hashlib.sha256(json.dumps(kd, sort_keys=True).encode()).hexdigest()[:24]
             j["out"] = str(cache / f"{source}_{j['scenario_id']}_{key}.npz")
             jobs.append(j)
+            if source == "ngsim" and split == "train" and cfg.rollout_aug:
+                # one more shard per train pair: its windows with the ego where the rollout
+                # planner drives it (separate windows, so every epoch sees them)
+                ro = _rollout_spec(cfg.rollout_aug)
+                jr = {**{k: v for k, v in j.items() if k not in ("accel_aug", "out")},
+                      "augmented": False, "draws": 1, "rollout": ro}
+                kr = {**{k: v for k, v in kd.items() if k not in ("augment", "copies", "accel_aug")},
+                      "aug": False, "draws": 1, "rollout": ro}
+                key = hashlib.sha256(json.dumps(kr, sort_keys=True).encode()).hexdigest()[:24]
+                jr["out"] = str(cache / f"{source}_rollout_{j['scenario_id']}_{key}.npz")
+                jobs.append(jr)
     return jobs, prov
+
+
+def _rollout_spec(ro: dict) -> dict:
+    """The rollout planner of ``rollout_aug`` with its checkpoint's sha256 (a cache key part):
+    a ``driveirl`` planner without a checkpoint option rolls out the shipped model."""
+    spec = {"planner": ro["planner"], "options": dict(ro.get("options") or {})}
+    if spec["planner"] == "driveirl":
+        from driveirl.model import default_checkpoint_path
+
+        ck = spec["options"].get("checkpoint") or default_checkpoint_path()
+        if ck is None or not Path(ck).is_file():
+            raise FileNotFoundError(f"rollout_aug: checkpoint not found: {ck}")
+        spec["options"]["checkpoint"] = str(ck)
+        spec["checkpoint_sha256"] = _sha256_file(Path(ck))
+    return spec
 
 
 def _resolve_keep(job: dict) -> dict:
@@ -840,6 +919,12 @@ def train(cfg: TrainConfig, log=print) -> dict:
     # dataset statistics
     stats = {"per_source": {}, "skipped": {}}
     for j, m in zip(jobs, metas):
+        if m.get("rollout"):  # the same windows once more (rollout_aug): counted on their own
+            ro = stats.setdefault("rollout", {"pairs": 0, "windows": 0, "no_safe": 0})
+            ro["pairs"] += 1
+            ro["windows"] += m["windows"]
+            ro["no_safe"] += m["skipped"]["no_safe"]
+            continue
         st = stats["per_source"].setdefault(m["source"], {
             "scenarios": 0, "windows": 0, "windows_by_split": {"train": 0, "val": 0, "test": 0},
             "tags": {t: 0 for t in TAGS}})
@@ -859,6 +944,10 @@ def train(cfg: TrainConfig, log=print) -> dict:
         stats[f"{s}_proj_l2_yaw"] = float(np.mean(sp.l2_yaw)) if len(sp.l2_yaw) else float("nan")
         stats[f"{s}_proj_l2_frac_gt_1p5"] = float(np.mean(sp.l2 > 1.5)) if len(sp.l2) else float("nan")
         stats[f"{s}_candidates_mean"] = float(np.mean(sp.count)) if len(sp.count) else float("nan")
+    if "rollout" in stats:
+        tr_ro = splits["train"].draw >= ROLLOUT_DRAW
+        stats["rollout"]["samples"] = int(tr_ro.sum())
+        stats["rollout"]["proj_l2_m"] = float(np.mean(splits["train"].l2[tr_ro])) if tr_ro.any() else float("nan")
     log(f"data: {json.dumps({k: v for k, v in stats.items() if k != 'per_source'})}")
     if cfg.label_max_end_m is not None or cfg.label_max_l2_m is not None:
         splits["train"], lf = apply_label_filter(splits["train"], cfg.label_max_end_m,

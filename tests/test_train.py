@@ -347,3 +347,50 @@ def test_tiny_training_with_the_loss_ablations(tmp_path):
         assert r["stats"]["val_proj_l2_m"] == pytest.approx(r0["stats"]["val_proj_l2_m"])
     assert "expert's own future" in gt["meta"]["loss"]
     assert np.isfinite(r0["test"]["ol_l2_yaw"])
+
+
+def test_rollout_scenes_put_the_ego_where_the_planner_drives_it():
+    """Constant speed from the follower's first state: at t0 the ego is x0 + v0 t0 ahead of its
+    start (log frame), its history 10 states at v0 0.1 s apart; leader and expert unchanged."""
+    from driveirl.baselines import ConstantSpeedPlanner
+    from driveirl.data.demos import ngsim_log, ngsim_map, windows
+    from driveirl.data.ngsim import load_pairs
+    from driveirl.train import rollout_scenes
+
+    pair = sorted(load_pairs(None), key=lambda p: p.pair_id)[0]
+    demos = windows(ngsim_log(pair), ngsim_map(), 3.0, source="ngsim", scenario_id=pair.pair_id)
+    scenes = rollout_scenes(pair, demos, ConstantSpeedPlanner())
+    v0 = max(float(pair.v_follower[0]), 0.0)
+    x0 = float(pair.x_follower[0]) - float(pair.follower_length) / 2
+    assert len(scenes) == len(demos) >= 2
+    for d, sc in zip(demos, scenes):
+        t0 = d.scene.t
+        assert sc.ego.x == pytest.approx(x0 + v0 * t0, abs=1e-6)
+        assert sc.ego.v == pytest.approx(v0) and sc.ego.y == pytest.approx(0.0)
+        assert sc.ego.t == pytest.approx(d.scene.ego.t)
+        assert len(sc.ego_history) == 10
+        for i, h in enumerate(sc.ego_history):
+            age = (10 - i) * 0.1
+            assert h.t == pytest.approx(t0 - age) and h.x == pytest.approx(sc.ego.x - v0 * age, abs=1e-6)
+        assert sc.agents is d.scene.agents and sc.agents_history is d.scene.agents_history
+    # the human's own state differs from the rollout's (the point of the augmentation)
+    assert any(abs(sc.ego.x - d.scene.ego.x) > 1.0 for d, sc in zip(demos, scenes))
+
+
+def test_tiny_training_with_rollout_augmentation(tmp_path):
+    base = _tiny(tmp_path, "ro")
+    with pytest.raises(ConfigError, match="rollout_aug"):
+        TrainConfig.load("driveirl/configs/train_tiny.yaml", {"rollout_aug": {"options": {}}})
+    cfg = TrainConfig(**{**base.__dict__, "epochs": 1, "rollout_aug": {"planner": "constant_speed"}})
+    r = train(cfg, log=lambda *a: None)
+    r0 = train(TrainConfig(**{**base.__dict__, "epochs": 1}), log=lambda *a: None)
+    ro, st = r["stats"]["rollout"], r["stats"]
+    # one more sample per NGSIM train window, counted on their own (not as more windows)
+    assert ro["windows"] == st["per_source"]["ngsim"]["windows_by_split"]["train"] > 0
+    assert st["per_source"] == r0["stats"]["per_source"]
+    assert st["train_samples"] == r0["stats"]["train_samples"] + ro["samples"]
+    assert ro["samples"] == ro["windows"] - ro["no_safe"]
+    assert st["train_windows"] == r0["stats"]["train_windows"] + ro["windows"]
+    assert st["val_samples"] == r0["stats"]["val_samples"]
+    # constant speed drifts from the human: its labels are farther from the expert
+    assert ro["proj_l2_m"] > r0["stats"]["train_proj_l2_m"]
