@@ -158,12 +158,12 @@ class TrainConfig:
     label_set: str = "safe"
     projection: str = "l2"
     demo: str = "projection"
-    # closed-loop rollout augmentation of the NGSIM train pairs (a DAgger round; None = off):
-    # {planner: NAME, options: {...}}: the planner drives each train pair as in eval-cf and
-    # every window gets one more sample whose ego state and 1 s history are the rollout's at t0
-    # (the leader and the human's future unchanged), so the label is the safe candidate that
-    # best rejoins the human from where the policy actually is
-    rollout_aug: dict | None = None
+    # closed-loop rollout augmentation of the NGSIM train pairs (DAgger rounds; None = off):
+    # {planner: NAME, options: {...}} or a list of them: each planner drives each train pair as
+    # in eval-cf and every window gets one more sample per planner whose ego state and 1 s
+    # history are the rollout's at t0 (the leader and the human's future unchanged), so the
+    # label is the safe candidate that best rejoins the human from where the policy actually is
+    rollout_aug: dict | list | None = None
 
     @staticmethod
     def load(path: str | Path, overrides: dict | None = None) -> "TrainConfig":
@@ -192,11 +192,12 @@ class TrainConfig:
                                   f"(sumo_expert, ngsim) or null, got {v!r}")
             d["label_filter_sources"] = tuple(v)
         v = d.get("rollout_aug")
-        if v is not None and not (isinstance(v, dict) and isinstance(v.get("planner"), str)
-                                  and isinstance(v.get("options", {}), dict)
-                                  and set(v) <= {"planner", "options"}):
+        specs = v if isinstance(v, list) and v else [v]
+        if v is not None and not all(isinstance(r, dict) and isinstance(r.get("planner"), str)
+                                     and isinstance(r.get("options", {}), dict)
+                                     and set(r) <= {"planner", "options"} for r in specs):
             raise ConfigError(f"{path}: field 'rollout_aug': expected a mapping with 'planner' (a name) "
-                              f"and optional 'options' (a mapping), got {v!r}")
+                              f"and optional 'options' (a mapping), or a list of them, got {v!r}")
         if "accel_aug_mps2" in d and d["accel_aug_mps2"] < 0:
             raise ConfigError(f"{path}: field 'accel_aug_mps2': must be >= 0")
         if "accel_aug_prob" in d and not 0.0 <= d["accel_aug_prob"] <= 1.0:
@@ -209,6 +210,12 @@ class TrainConfig:
             return None
         return {"max_mps2": float(self.accel_aug_mps2), "prob": float(self.accel_aug_prob),
                 "kinematic": bool(self.accel_aug_kinematic)}
+
+    def rollout_planners(self) -> list[dict]:
+        """The rollout planners of ``rollout_aug`` (empty when off)."""
+        if not self.rollout_aug:
+            return []
+        return list(self.rollout_aug) if isinstance(self.rollout_aug, list) else [self.rollout_aug]
 
     def label_options(self) -> dict:
         """The demonstration options that differ from the paper's base model (enter the cache key)."""
@@ -803,10 +810,10 @@ def build_jobs(cfg: TrainConfig, log=print) -> tuple[list[dict], dict]:
             key = hashlib.sha256(json.dumps(kd, sort_keys=True).encode()).hexdigest()[:24]
             j["out"] = str(cache / f"{source}_{j['scenario_id']}_{key}.npz")
             jobs.append(j)
-            if source == "ngsim" and split == "train" and cfg.rollout_aug:
-                # one more shard per train pair: its windows with the ego where the rollout
-                # planner drives it (separate windows, so every epoch sees them)
-                ro = _rollout_spec(cfg.rollout_aug)
+            for ro in (cfg.rollout_planners() if source == "ngsim" and split == "train" else []):
+                # one more shard per train pair and rollout planner: its windows with the ego
+                # where the planner drives it (separate windows, so every epoch sees them)
+                ro = _rollout_spec(ro)
                 jr = {**{k: v for k, v in j.items() if k not in ("accel_aug", "out")},
                       "augmented": False, "draws": 1, "rollout": ro}
                 kr = {**{k: v for k, v in kd.items() if k not in ("augment", "copies", "accel_aug")},
@@ -920,8 +927,8 @@ def train(cfg: TrainConfig, log=print) -> dict:
     stats = {"per_source": {}, "skipped": {}}
     for j, m in zip(jobs, metas):
         if m.get("rollout"):  # the same windows once more (rollout_aug): counted on their own
-            ro = stats.setdefault("rollout", {"pairs": 0, "windows": 0, "no_safe": 0})
-            ro["pairs"] += 1
+            ro = stats.setdefault("rollout", {"shards": 0, "windows": 0, "no_safe": 0})
+            ro["shards"] += 1
             ro["windows"] += m["windows"]
             ro["no_safe"] += m["skipped"]["no_safe"]
             continue

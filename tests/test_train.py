@@ -394,3 +394,9 @@ def test_tiny_training_with_rollout_augmentation(tmp_path):
     assert st["val_samples"] == r0["stats"]["val_samples"]
     # constant speed drifts from the human: its labels are farther from the expert
     assert ro["proj_l2_m"] > r0["stats"]["train_proj_l2_m"]
+    # a list of planners (DAgger rounds): one more sample per planner; the first one's shards reused
+    two = TrainConfig(**{**cfg.__dict__, "rollout_aug": [{"planner": "constant_speed"}, {"planner": "idm"}]})
+    r2 = train(two, log=lambda *a: None)
+    assert r2["stats"]["rollout"]["windows"] == 2 * ro["windows"]
+    assert r2["stats"]["rollout"]["shards"] == 2 * ro["shards"]
+    assert r2["stats"]["train_samples"] == st["train_samples"] + r2["stats"]["rollout"]["samples"] - ro["samples"]
