@@ -821,6 +821,8 @@ def build_jobs(cfg: TrainConfig, log=print) -> tuple[list[dict], dict]:
                 key = hashlib.sha256(json.dumps(kr, sort_keys=True).encode()).hexdigest()[:24]
                 jr["out"] = str(cache / f"{source}_rollout_{j['scenario_id']}_{key}.npz")
                 jobs.append(jr)
+    if cfg.rollout_planners():  # the rollout planners and their checkpoints' sha256
+        prov["rollout_aug"] = [_rollout_spec(ro) for ro in cfg.rollout_planners()]
     return jobs, prov
 
 

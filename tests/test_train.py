@@ -392,6 +392,7 @@ def test_tiny_training_with_rollout_augmentation(tmp_path):
     assert ro["samples"] == ro["windows"] - ro["no_safe"]
     assert st["train_windows"] == r0["stats"]["train_windows"] + ro["windows"]
     assert st["val_samples"] == r0["stats"]["val_samples"]
+    assert r["meta"]["data_hashes"]["rollout_aug"] == [{"planner": "constant_speed", "options": {}}]
     # constant speed drifts from the human: its labels are farther from the expert
     assert ro["proj_l2_m"] > r0["stats"]["train_proj_l2_m"]
     # a list of planners (DAgger rounds): one more sample per planner; the first one's shards reused
