@@ -21,7 +21,7 @@ balance: false          # upsample rare tags (appendix "Data balancing")
 cache_dir: results/cache/train_features
 workers: 2
 threads: 1
-out: driveirl/checkpoints/driveirl_default.pt
+out: results/cache/driveirl_shipped_reduced.pt
 # REDUCED BUDGET (what the shipped checkpoint was trained with): the full default run did not fit
 # the 60 min budget on the shared 2-core machine (~4 s per 64-scene batch under contention), so
 # the same data, cache and schedule train on an evenly spaced subset of the train windows.
