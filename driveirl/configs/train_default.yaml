@@ -1,7 +1,5 @@
-# The paper's DriveIRL training (issue 4): SUMO-expert demonstrations (record them first with
+# Default DriveIRL training (issue 4): SUMO-expert demonstrations (record them first with
 # `cosim record scenarios/record/record_default.yaml`) + the vendored NGSIM I-80 pairs.
-# Its model (session 4) is driveirl/checkpoints/driveirl_round0.pt, the rollout policy of
-# train_rollout.yaml, which makes the shipped driveirl_default.pt (docs/training.md).
 # The paper's setup plus one addition (ours, issue 4 / 7): the acceleration augmentation below,
 # which keeps the network from copying the ego's current acceleration (docs/training.md).
 name: driveirl_default
@@ -27,4 +25,4 @@ balance: false          # upsample rare tags (appendix "Data balancing")
 cache_dir: results/cache/train_features
 workers: 2
 threads: 2
-out: driveirl/checkpoints/driveirl_round0.pt
+out: driveirl/checkpoints/driveirl_default.pt

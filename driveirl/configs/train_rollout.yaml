@@ -1,10 +1,12 @@
-# The SHIPPED model (driveirl/checkpoints/driveirl_default.pt, session 6): DriveIRL training with
-# one DAgger-style round on the NGSIM pairs (issue 4): train_default.yaml plus `rollout_aug`. The previous shipped model (driveirl_round0.pt, trained by
-# train_default.yaml in session 4) drives every NGSIM train pair in closed loop as
+# DriveIRL training with one DAgger-style round on the NGSIM pairs (issue 4, session 6; NOT
+# shipped): train_default.yaml plus `rollout_aug`. The shipped model (driveirl_default.pt, trained
+# by train_default.yaml in session 4) drives every NGSIM train pair in closed loop as
 # `driveirl eval-cf` does; each window gets one more sample with the ego state and 1 s history
 # of that rollout, labelled like every other sample (the safe candidate with the least average
 # L2 to the human's future). The paper's initial-state augmentation perturbs the ego by ~1 m;
 # in closed loop the policy drifts 3-10 m behind the human, so it never saw how to catch up.
+# eval-cf 4.62 / 4.90 m on irl-val / irl-test (shipped 6.30 / 6.35), but on paper_test 7
+# takeovers and a collision (shipped 4, none): docs/training.md.
 name: driveirl_rollout
 seed: 0
 split_seed: 0
@@ -12,7 +14,7 @@ stride_s: 1.0
 sources:
   sumo_expert: {dir: results/cache/demos/sumo_expert, record_config: scenarios/record/record_default.yaml}
   ngsim: {stride_s: 1.0}
-rollout_aug: {planner: driveirl, options: {checkpoint: driveirl/checkpoints/driveirl_round0.pt}}
+rollout_aug: {planner: driveirl, options: {checkpoint: driveirl/checkpoints/driveirl_default.pt}}
 augment: low
 augment_copies: 2
 accel_aug_mps2: 1.0
@@ -29,4 +31,4 @@ balance: false
 cache_dir: results/cache/train_features
 workers: 2
 threads: 2
-out: driveirl/checkpoints/driveirl_default.pt
+out: results/cache/driveirl_rollout.pt

@@ -1,7 +1,6 @@
 # A second DAgger round (session 6, not shipped): train_rollout.yaml plus the rollouts of its
-# own model, the shipped driveirl_default.pt (round 1). eval-cf 4.618 m on irl-val and 4.932 m
-# on irl-test against 4.623 / 4.904 m for round 1: no gain, so round 1 stays shipped
-# (docs/training.md). Once the shipped model changes, this config rolls out that one instead.
+# own model (round 1, results/cache/driveirl_rollout.pt). eval-cf 4.618 m on irl-val and 4.932 m
+# on irl-test against 4.623 / 4.904 m for round 1: no gain (docs/training.md).
 name: driveirl_rollout2
 seed: 0
 split_seed: 0
@@ -10,8 +9,8 @@ sources:
   sumo_expert: {dir: results/cache/demos/sumo_expert, record_config: scenarios/record/record_default.yaml}
   ngsim: {stride_s: 1.0}
 rollout_aug:
-  - {planner: driveirl, options: {checkpoint: driveirl/checkpoints/driveirl_round0.pt}}
   - {planner: driveirl, options: {checkpoint: driveirl/checkpoints/driveirl_default.pt}}
+  - {planner: driveirl, options: {checkpoint: results/cache/driveirl_rollout.pt}}
 augment: low
 augment_copies: 2
 accel_aug_mps2: 1.0
