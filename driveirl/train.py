@@ -401,13 +401,10 @@ def rollout_scenes(pair, demos, planner) -> list:
     n_hist = int(round(carfollow.HISTORY_S / carfollow.DT_S))
     out = []
     for d in demos:
-        k, t0 = int(d.k0), float(d.scene.t)
-
-        def moved(e, _k=k, _t0=t0):
-            return replace(e, x=float(e.x + origin), t=_t0 + float(e.t - states[_k].t))
-
-        hist = tuple(moved(e) for e in states[max(k - n_hist, 0):k])
-        out.append(replace(d.scene, ego=moved(states[k]), ego_history=hist))
+        k = int(d.k0)
+        dt = float(d.scene.t) - float(states[k].t)  # eval-cf's clock -> the log's
+        moved = [replace(e, x=float(e.x + origin), t=float(e.t + dt)) for e in states[max(k - n_hist, 0):k + 1]]
+        out.append(replace(d.scene, ego=moved[-1], ego_history=tuple(moved[:-1])))
     return out
 
 
@@ -461,9 +458,9 @@ def compute_shard(job: dict) -> dict:
     skipped = {"no_safe": 0}
     for i, d in enumerate(demos):
         for j in range(draws):
-            inp = d.scene
+            inp, draw = d.scene, j
             if rolled is not None:
-                inp, j = rolled[i], ROLLOUT_DRAW + j
+                inp, draw = rolled[i], ROLLOUT_DRAW + j
             elif job["augmented"]:
                 rng = np.random.default_rng([job["seed"], _u32(job["scenario_id"]), d.k0, j])
                 inp = replace(inp, ego=perturb_ego(d.scene.ego, rng, noise))
@@ -473,13 +470,13 @@ def compute_shard(job: dict) -> dict:
             r = window_sample(d, pcfg, fcfg, pred_cfg, safety_cfg, inp=inp, label=job.get("label"))
             if r["skip"]:
                 skipped[r["skip"]] += 1
-                rows.append((d.k0, j, -1, 0, r["n"], math.nan, math.nan, r["l2_all"], math.nan,
+                rows.append((d.k0, draw, -1, 0, r["n"], math.nan, math.nan, r["l2_all"], math.nan,
                              math.nan))
                 continue
             for k, v in r["feats"].items():
                 feats.setdefault(k, []).append(v)
             cand_l2.append(r["cand_l2"])
-            rows.append((d.k0, j, r["gt"], r["n_safe"], r["n"], r["l2"], r["l2_yaw"], r["l2_all"],
+            rows.append((d.k0, draw, r["gt"], r["n_safe"], r["n"], r["l2"], r["l2_yaw"], r["l2_all"],
                          r["accel"], r["end"]))
     # columns: k0, draw, gt (-1 = skipped), n_safe, n, l2, l2_yaw, l2_all, label accel,
     # label endpoint error [m] (the last column is missing in shards of older versions)
