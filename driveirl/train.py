@@ -732,6 +732,8 @@ def build_jobs(cfg: TrainConfig, log=print) -> tuple[list[dict], dict]:
               "split_seed": cfg.split_seed, "cache_version": CACHE_VERSION}
     jobs, prov = [], {}
     cache = Path(cfg.cache_dir)
+    # the rollout planners with their checkpoints' sha256 (each checkpoint hashed once)
+    rollouts = [_rollout_spec(ro) for ro in cfg.rollout_planners()]
     for source, scfg in sorted(cfg.sources.items()):
         scfg = dict(scfg or {})
         stride = float(scfg.get("stride_s", cfg.stride_s))
@@ -807,10 +809,9 @@ def build_jobs(cfg: TrainConfig, log=print) -> tuple[list[dict], dict]:
             key = hashlib.sha256(json.dumps(kd, sort_keys=True).encode()).hexdigest()[:24]
             j["out"] = str(cache / f"{source}_{j['scenario_id']}_{key}.npz")
             jobs.append(j)
-            for ro in (cfg.rollout_planners() if source == "ngsim" and split == "train" else []):
+            for ro in (rollouts if source == "ngsim" and split == "train" else []):
                 # one more shard per train pair and rollout planner: its windows with the ego
                 # where the planner drives it (separate windows, so every epoch sees them)
-                ro = _rollout_spec(ro)
                 jr = {**{k: v for k, v in j.items() if k not in ("accel_aug", "out")},
                       "augmented": False, "draws": 1, "rollout": ro}
                 kr = {**{k: v for k, v in kd.items() if k not in ("augment", "copies", "accel_aug")},
@@ -818,8 +819,8 @@ def build_jobs(cfg: TrainConfig, log=print) -> tuple[list[dict], dict]:
                 key = hashlib.sha256(json.dumps(kr, sort_keys=True).encode()).hexdigest()[:24]
                 jr["out"] = str(cache / f"{source}_rollout_{j['scenario_id']}_{key}.npz")
                 jobs.append(jr)
-    if cfg.rollout_planners():  # the rollout planners and their checkpoints' sha256
-        prov["rollout_aug"] = [_rollout_spec(ro) for ro in cfg.rollout_planners()]
+    if rollouts:
+        prov["rollout_aug"] = rollouts
     return jobs, prov
 
 
