@@ -164,6 +164,10 @@ class TrainConfig:
     # history are the rollout's at t0 (the leader and the human's future unchanged), so the
     # label is the safe candidate that best rejoins the human from where the policy actually is
     rollout_aug: dict | list | None = None
+    # warm start (None = the paper's fresh initialisation): the weights and BatchNorm statistics
+    # of this checkpoint, whose model and feature configs must equal this config's; the
+    # schedule above then fine-tunes it (a DAgger round that keeps the policy it rolled out)
+    init_checkpoint: str | None = None
 
     @staticmethod
     def load(path: str | Path, overrides: dict | None = None) -> "TrainConfig":
@@ -198,6 +202,9 @@ class TrainConfig:
                                      and set(r) <= {"planner", "options"} for r in specs):
             raise ConfigError(f"{path}: field 'rollout_aug': expected a mapping with 'planner' (a name) "
                               f"and optional 'options' (a mapping), or a list of them, got {v!r}")
+        v = d.get("init_checkpoint")
+        if v is not None and not isinstance(v, str):
+            raise ConfigError(f"{path}: field 'init_checkpoint': expected a checkpoint path or null, got {v!r}")
         if "accel_aug_mps2" in d and d["accel_aug_mps2"] < 0:
             raise ConfigError(f"{path}: field 'accel_aug_mps2': must be >= 0")
         if "accel_aug_prob" in d and not 0.0 <= d["accel_aug_prob"] <= 1.0:
@@ -815,7 +822,7 @@ def build_jobs(cfg: TrainConfig, log=print) -> tuple[list[dict], dict]:
                 jr = {**{k: v for k, v in j.items() if k not in ("accel_aug", "out")},
                       "augmented": False, "draws": 1, "rollout": ro}
                 kr = {**{k: v for k, v in kd.items() if k not in ("augment", "copies", "accel_aug")},
-                      "aug": False, "draws": 1, "rollout": ro}
+                      "aug": False, "draws": 1, "rollout": _rollout_key(ro)}
                 key = hashlib.sha256(json.dumps(kr, sort_keys=True).encode()).hexdigest()[:24]
                 jr["out"] = str(cache / f"{source}_rollout_{j['scenario_id']}_{key}.npz")
                 jobs.append(jr)
@@ -837,6 +844,14 @@ def _rollout_spec(ro: dict) -> dict:
         spec["options"]["checkpoint"] = str(ck)
         spec["checkpoint_sha256"] = _sha256_file(Path(ck))
     return spec
+
+
+def _rollout_key(spec: dict) -> dict:
+    """A rollout spec as a cache key part: a checkpoint is named by its sha256, not its path,
+    so moving or renaming it keeps its shards."""
+    if "checkpoint_sha256" not in spec:
+        return spec
+    return {**spec, "options": {k: v for k, v in spec["options"].items() if k != "checkpoint"}}
 
 
 def _resolve_keep(job: dict) -> dict:
@@ -887,6 +902,22 @@ def _epoch_samples(split: Split, epoch: int, cfg: TrainConfig, rng: np.random.Ge
         chosen.extend([pick] * rep)
     chosen = np.array(chosen, np.int64)
     return chosen[rng.permutation(len(chosen))]
+
+
+def warm_start(model, path: str) -> dict:
+    """Load ``path``'s weights (and BatchNorm statistics) into ``model``; its provenance.
+    ``ConfigError`` when the checkpoint's model or feature config differs from the model's."""
+    from driveirl.model import load_checkpoint
+
+    if not Path(path).is_file():
+        raise FileNotFoundError(f"init_checkpoint: checkpoint not found: {path}")
+    init, meta = load_checkpoint(path)
+    for what, mine in (("model config", model.cfg), ("feature config", model.feature_cfg)):
+        if meta[what.replace(" ", "_")] != mine:
+            raise ConfigError(f"{path}: field 'init_checkpoint': its {what} differs from the "
+                              f"training config's")
+    model.load_state_dict(init.state_dict())
+    return {"path": str(path), "sha256": _sha256_file(Path(path)), "name": meta.get("name")}
 
 
 def _table(rows: list[dict]) -> str:
@@ -985,6 +1016,9 @@ def train(cfg: TrainConfig, log=print) -> dict:
     mcfg = ModelConfig.from_dict({**ModelConfig().to_dict(), **cfg.model})
     torch.manual_seed(cfg.seed)
     model = ScoringNetwork(mcfg, fcfg)
+    if cfg.init_checkpoint:
+        prov["init_checkpoint"] = warm_start(model, cfg.init_checkpoint)
+        log(f"warm start from {cfg.init_checkpoint} (sha256 {prov['init_checkpoint']['sha256'][:12]})")
     opt = torch.optim.Adam(model.parameters(), lr=cfg.lr)
     sched = torch.optim.lr_scheduler.CosineAnnealingWarmRestarts(opt, T_0=cfg.t0_epochs,
                                                                  eta_min=cfg.eta_min)

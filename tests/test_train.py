@@ -407,3 +407,35 @@ def test_tiny_training_with_rollout_augmentation(tmp_path):
     assert r2["stats"]["rollout"]["windows"] == 2 * ro["windows"]
     assert r2["stats"]["rollout"]["shards"] == 2 * ro["shards"]
     assert r2["stats"]["train_samples"] == st["train_samples"] + r2["stats"]["rollout"]["samples"] - ro["samples"]
+
+
+def test_warm_start_loads_the_checkpoint_and_checks_its_configs(tmp_path):
+    import shutil
+
+    from driveirl.train import build_jobs
+
+    base = _tiny(tmp_path, "ws")
+    fresh = train(base, log=lambda *a: None)  # 3 epochs
+    # no epochs: the model is exactly the checkpoint's, BatchNorm statistics included
+    r0 = train(TrainConfig(**{**base.__dict__, "epochs": 0, "init_checkpoint": base.out,
+                              "out": str(tmp_path / "ws0.pt")}), log=lambda *a: None)
+    for k, v in fresh["model"].state_dict().items():
+        torch.testing.assert_close(r0["model"].state_dict()[k], v)
+    assert r0["meta"]["data_hashes"]["init_checkpoint"]["path"] == base.out
+    # one epoch from the trained weights starts below where the fresh run's first epoch was
+    r1 = train(TrainConfig(**{**base.__dict__, "epochs": 1, "init_checkpoint": base.out,
+                              "out": str(tmp_path / "ws1.pt")}), log=lambda *a: None)
+    assert r1["metrics"][0]["train_nll"] < fresh["metrics"][0]["train_nll"]
+    # another architecture cannot start from it
+    with pytest.raises(ConfigError, match="init_checkpoint.*model config"):
+        train(TrainConfig(**{**base.__dict__, "init_checkpoint": base.out, "model": {"embed_dim": 60}}),
+              log=lambda *a: None)
+    with pytest.raises(ConfigError, match="init_checkpoint"):
+        TrainConfig.load("driveirl/configs/train_tiny.yaml", {"init_checkpoint": 3})
+    # a rollout checkpoint's shards are keyed by its content, not its path
+    moved = tmp_path / "moved.pt"
+    shutil.copy(base.out, moved)
+    outs = [[j["out"] for j in build_jobs(TrainConfig(**{**base.__dict__, "rollout_aug": {
+        "planner": "driveirl", "options": {"checkpoint": str(ck)}}}), log=lambda *a: None)[0]
+        if j.get("rollout")] for ck in (base.out, moved)]
+    assert outs[0] and outs[0] == outs[1]
