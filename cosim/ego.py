@@ -32,7 +32,7 @@ class VehicleLimits:
 class TrackerGains:
     k_speed: float = 1.2  # [1/s] speed error -> acceleration
     k_pos: float = 0.4  # [1/s^2] along-track position error -> acceleration
-    preview_s: float = 0.1  # [s] how far ahead on the plan the longitudinal reference is read
+    preview_s: float = 0.1  # [s] how far ahead on the plan the fed-forward acceleration is read
     lookahead_min_m: float = 4.0  # [m] lateral feedback distance d (errors decay over ~d) floor
     lookahead_time_s: float = 0.9  # [s] d grows with speed
     damping: float = 1.0  # [-] damping ratio of the lateral error dynamics (1 = critical)
@@ -48,9 +48,15 @@ def _interp(traj: Trajectory, t: float) -> tuple[float, float, float, float, flo
 
 def track(state: EgoState, traj: Trajectory, gains: TrackerGains = TrackerGains(),
           limits: VehicleLimits = VehicleLimits()) -> tuple[float, float]:
-    """Desired (acceleration [m/s^2], steering angle [rad]) to follow ``traj`` from ``state``."""
-    _, _, v_r, a_r, _ = _interp(traj, state.t + gains.preview_s)
-    x_r, y_r, _, _, _ = _interp(traj, state.t)  # where the plan says the ego should be now
+    """Desired (acceleration [m/s^2], steering angle [rad]) to follow ``traj`` from ``state``.
+
+    The acceleration is fed forward from ``preview_s`` ahead (the actuator's jerk limit lags);
+    the speed and position errors are taken now, so a plan that starts at the ego's state is
+    commanded exactly its own acceleration. (Comparing the speed ``preview_s`` ahead with the
+    current one counted the feed-forward twice: 1 + k_speed * preview_s = 1.12 times the
+    plan's acceleration, a -5 m/s^2 plan braked at 5.6 m/s^2.)"""
+    _, _, _, a_r, _ = _interp(traj, state.t + gains.preview_s)
+    x_r, y_r, v_r, _, _ = _interp(traj, state.t)  # where and how fast the plan says the ego is now
     c, s = math.cos(state.yaw), math.sin(state.yaw)
     e_lon = (x_r - state.x) * c + (y_r - state.y) * s
     a_cmd = a_r + gains.k_speed * (v_r - state.v) + gains.k_pos * e_lon

@@ -60,6 +60,25 @@ def test_tracker_converges_onto_an_offset_straight_plan():
     assert abs(s.yaw) < 0.01
 
 
+@pytest.mark.parametrize("a_plan", [-5.0, -3.5, 0.25, 2.0])
+def test_tracker_commands_the_plans_own_acceleration(a_plan):
+    """A constant-acceleration plan from the ego's state (the planner replans every step) is
+    commanded exactly; after the jerk-limited ramp the ego accelerates as planned."""
+    t = np.arange(0, 8.01, 0.1)
+
+    def plan(s):
+        v = np.maximum(s.v + a_plan * t, 0.0)
+        return Trajectory(t=s.t + t, x=s.x + s.v * t + 0.5 * a_plan * t ** 2, y=np.zeros_like(t),
+                          yaw=np.zeros_like(t), v=v, a=np.full_like(t, a_plan))
+
+    s = _ego(v=14.0, a=a_plan)
+    assert track(s, plan(s))[0] == pytest.approx(a_plan, abs=1e-9)
+    s = _ego(v=14.0, a=0.0)
+    for _ in range(10):
+        s = step(s, track(s, plan(s))[0], 0.0, 0.1)
+    assert s.a == pytest.approx(a_plan, abs=1e-6)
+
+
 def _circle_plan(s, R: float, v: float) -> Trajectory:
     """8 s at speed v along the circle of radius R centred at (0, R) (a left turn), from the
     point of the circle nearest the ego."""
