@@ -147,15 +147,19 @@ def test_label_filter_config_validation(tmp_path):
     assert cfg.label_max_end_m == 5.0 and cfg.label_max_l2_m is None
     assert cfg.accel_aug() == {"max_mps2": 1.0, "prob": 1.0, "kinematic": True}
     assert cfg.out == "results/cache/driveirl_cf_fix.pt"  # not the shipped model
-    d = TrainConfig.load("driveirl/configs/train_default.yaml")  # the shipped model's: no label
+    d = TrainConfig.load("driveirl/configs/train_default.yaml")  # the shipped model's start: no label
     assert d.label_max_end_m is None and d.label_max_l2_m is None  # filter, the accel. augmentation
     assert d.accel_aug() == {"max_mps2": 1.0, "prob": 1.0, "kinematic": True}
-    assert d.out == "driveirl/checkpoints/driveirl_default.pt"
-    s = TrainConfig.load("driveirl/configs/train_rollout.yaml")  # + rollouts of the shipped model
+    assert d.out == "driveirl/checkpoints/driveirl_round0.pt"
+    s = TrainConfig.load("driveirl/configs/train_rollout.yaml")  # + rollouts of the session-4 model
     assert s.out == "results/cache/driveirl_rollout.pt"  # not shipped
     assert s.rollout_planners() == [{"planner": "driveirl", "options": {"checkpoint": d.out}}]
     assert {k: v for k, v in s.__dict__.items() if k not in ("name", "rollout_aug", "out")} == \
         {k: v for k, v in d.__dict__.items() if k not in ("name", "rollout_aug", "out")}
+    f = TrainConfig.load("driveirl/configs/train_finetune.yaml")  # the shipped model: round 1's
+    assert f.out == "driveirl/checkpoints/driveirl_default.pt"  # data, from the session-4 model
+    assert f.init_checkpoint == d.out and f.rollout_aug == s.rollout_aug
+    assert (f.epochs, f.t0_epochs, f.lr, f.eta_min) == (7, 7, 3e-4, 1e-5)
 
 
 def _scene_with_history():

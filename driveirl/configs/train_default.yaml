@@ -2,6 +2,8 @@
 # `cosim record scenarios/record/record_default.yaml`) + the vendored NGSIM I-80 pairs.
 # The paper's setup plus one addition (ours, issue 4 / 7): the acceleration augmentation below,
 # which keeps the network from copying the ego's current acceleration (docs/training.md).
+# Its session-4 run (driveirl_round0.pt) was the shipped model until session 7; the shipped one
+# now fine-tunes it on its own closed-loop rollouts: train_finetune.yaml.
 name: driveirl_default
 seed: 0
 split_seed: 0
@@ -25,4 +27,4 @@ balance: false          # upsample rare tags (appendix "Data balancing")
 cache_dir: results/cache/train_features
 workers: 2
 threads: 2
-out: driveirl/checkpoints/driveirl_default.pt
+out: driveirl/checkpoints/driveirl_round0.pt

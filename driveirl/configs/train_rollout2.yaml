@@ -9,7 +9,7 @@ sources:
   sumo_expert: {dir: results/cache/demos/sumo_expert, record_config: scenarios/record/record_default.yaml}
   ngsim: {stride_s: 1.0}
 rollout_aug:
-  - {planner: driveirl, options: {checkpoint: driveirl/checkpoints/driveirl_default.pt}}
+  - {planner: driveirl, options: {checkpoint: driveirl/checkpoints/driveirl_round0.pt}}
   - {planner: driveirl, options: {checkpoint: results/cache/driveirl_rollout.pt}}
 augment: low
 augment_copies: 2
