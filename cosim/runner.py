@@ -308,12 +308,16 @@ def expert_cache_key(sc: Scenario) -> str:
 
 
 def expert_reference(sc: Scenario, cache_dir: Path | None = Path("results/cache/expert")) -> RunLog:
-    """The expert run of the same scenario and seed (cached: it is deterministic)."""
+    """The expert run of the same scenario and seed (cached: it is deterministic).
+
+    Each scenario variant runs in its own folder: a suite's workers compute references side by
+    side, and a shared folder let one run load the demand file another had just written."""
+    name = f"{sc.name}_{expert_cache_key(sc)}"
     if cache_dir is not None:
-        path = Path(cache_dir) / f"{sc.name}_{expert_cache_key(sc)}.npz"
+        path = Path(cache_dir) / f"{name}.npz"
         if path.exists():
             return RunLog.load(path)
-    out = simulate(sc, EXPERT, run_dir=(Path(cache_dir) if cache_dir else Path("results/cache")) / "expert_run")
+    out = simulate(sc, EXPERT, run_dir=(Path(cache_dir) if cache_dir else Path("results/cache")) / "expert_run" / name)
     if cache_dir is not None:
         path.parent.mkdir(parents=True, exist_ok=True)
         tmp = path.with_suffix(".tmp.npz")

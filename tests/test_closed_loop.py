@@ -145,3 +145,19 @@ def test_a_takeover_off_every_lane_puts_the_expert_back_on_the_route():
     k = int(round(first["t_s"] / sc.step_s))
     assert out.log.offroad_m[k] > 3.0  # far off the road when handed over
     assert out.log.ego_mode[k + 5] == 1 and out.log.offroad_m[k + 5] == 0.0  # back on the route, expert driving
+
+
+def test_expert_references_run_in_their_own_folders(tmp_path):
+    """A suite's workers compute expert references side by side: each scenario variant needs
+    its own demand file (a shared folder let one run load the demand another had written)."""
+    from cosim.runner import expert_cache_key, expert_reference
+
+    scs = [load_scenario("scenarios/cut_in.yaml", {"duration_s": 1.0}),
+           load_scenario("scenarios/hard_brake.yaml", {"duration_s": 1.0})]
+    logs = [expert_reference(sc, tmp_path) for sc in scs]
+    demands = [(tmp_path / "expert_run" / f"{sc.name}_{expert_cache_key(sc)}" / "demand.rou.xml")
+               for sc in scs]
+    assert all(d.is_file() for d in demands) and demands[0].read_text() != demands[1].read_text()
+    # the cached reference is the one computed
+    again = expert_reference(scs[0], tmp_path)
+    np.testing.assert_array_equal(again.ego_xy, logs[0].ego_xy)
