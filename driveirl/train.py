@@ -904,20 +904,20 @@ def _epoch_samples(split: Split, epoch: int, cfg: TrainConfig, rng: np.random.Ge
     return chosen[rng.permutation(len(chosen))]
 
 
-def warm_start(model, path: str) -> dict:
-    """Load ``path``'s weights (and BatchNorm statistics) into ``model``; its provenance.
-    ``ConfigError`` when the checkpoint's model or feature config differs from the model's."""
+def warm_start(path: str, mcfg, fcfg) -> tuple[dict, dict]:
+    """The weights (and BatchNorm statistics) of checkpoint ``path`` and its provenance;
+    ``ConfigError`` when its model or feature config differs from ``mcfg`` / ``fcfg`` (checked
+    before the feature cache is built, so a wrong checkpoint fails at once)."""
     from driveirl.model import load_checkpoint
 
     if not Path(path).is_file():
         raise FileNotFoundError(f"init_checkpoint: checkpoint not found: {path}")
     init, meta = load_checkpoint(path)
-    for what, mine in (("model config", model.cfg), ("feature config", model.feature_cfg)):
+    for what, mine in (("model config", mcfg), ("feature config", fcfg)):
         if meta[what.replace(" ", "_")] != mine:
             raise ConfigError(f"{path}: field 'init_checkpoint': its {what} differs from the "
                               f"training config's")
-    model.load_state_dict(init.state_dict())
-    return {"path": str(path), "sha256": _sha256_file(Path(path)), "name": meta.get("name")}
+    return init.state_dict(), {"path": str(path), "sha256": _sha256_file(Path(path)), "name": meta.get("name")}
 
 
 def _table(rows: list[dict]) -> str:
@@ -943,6 +943,8 @@ def train(cfg: TrainConfig, log=print) -> dict:
     torch.set_num_threads(max(int(cfg.threads), 1))
     fcfg = cfg.feature_cfg()
     names = list(fcfg.enabled)
+    mcfg = ModelConfig.from_dict({**ModelConfig().to_dict(), **cfg.model})
+    init_state, init_prov = warm_start(cfg.init_checkpoint, mcfg, fcfg) if cfg.init_checkpoint else (None, None)
 
     t0 = time.perf_counter()
     jobs, prov = build_jobs(cfg, log)
@@ -1013,12 +1015,12 @@ def train(cfg: TrainConfig, log=print) -> dict:
         stats["val_samples_used"] = int(len(splits["val"].gt))
         log(f"reduced budget: training on {stats['train_windows_used']} windows, validating on "
             f"{stats['val_samples_used']} samples")
-    mcfg = ModelConfig.from_dict({**ModelConfig().to_dict(), **cfg.model})
     torch.manual_seed(cfg.seed)
     model = ScoringNetwork(mcfg, fcfg)
-    if cfg.init_checkpoint:
-        prov["init_checkpoint"] = warm_start(model, cfg.init_checkpoint)
-        log(f"warm start from {cfg.init_checkpoint} (sha256 {prov['init_checkpoint']['sha256'][:12]})")
+    if init_state is not None:
+        model.load_state_dict(init_state)
+        prov["init_checkpoint"] = init_prov
+        log(f"warm start from {cfg.init_checkpoint} (sha256 {init_prov['sha256'][:12]})")
     opt = torch.optim.Adam(model.parameters(), lr=cfg.lr)
     sched = torch.optim.lr_scheduler.CosineAnnealingWarmRestarts(opt, T_0=cfg.t0_epochs,
                                                                  eta_min=cfg.eta_min)
