@@ -47,6 +47,7 @@ LANE_WIDTH_M = 3.7  # [m] a US freeway lane
 ROUTE_BEHIND_M = 50.0  # [m] route before the follower's start
 ROUTE_AHEAD_M = 400.0  # [m] route beyond the leader's last position (plans reach ~8 s ahead)
 LANE_ID = "ngsim_lane"
+REFERENCE_EXTEND_S = 10.0  # [s] the oracle's reference beyond the pair's end (past any plan horizon)
 
 
 @dataclass(frozen=True)
@@ -129,6 +130,12 @@ def replay_pair(pair: Pair, planner, speed_limit_mps: float = SPEED_LIMIT_MPS,
                    v=max(float(pair.v_follower[0]), 0.0), a=float(pair.a_follower[0]), steering=0.0,
                    length=lf, width=WIDTH_M)
     planner.reset(ctx, route)
+    if hasattr(planner, "set_reference"):  # the expert-projection oracle: the real follower's path,
+        # continued at its last speed past the pair's end (held there, it would read as a stop)
+        ext = np.arange(1, int(round(REFERENCE_EXTEND_S / DT_S)) + 1) * DT_S
+        t_ref = np.r_[np.arange(n) * DT_S, (n - 1) * DT_S + ext]
+        x_ref = np.r_[pair.x_follower, pair.x_follower[-1] + max(float(pair.v_follower[-1]), 0.0) * ext]
+        planner.set_reference(t_ref, np.stack([x_ref - origin - lf / 2.0, np.zeros(len(t_ref))], -1))
     hist: collections.deque = collections.deque(maxlen=int(round(HISTORY_S / DT_S)))
     x_front = np.empty(n)
     v_sim = np.empty(n)

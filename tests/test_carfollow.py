@@ -170,3 +170,19 @@ def test_eval_cf_bad_planner_is_exit_2(capsys):
     args = _parse(["eval-cf", "--planner", "nosuch", "--limit", "1"])
     assert args.func(args) == 2
     assert "unknown planner" in capsys.readouterr().err
+
+
+def test_expert_projection_gets_the_real_follower_as_its_reference():
+    # the human brakes at 0.5 m/s^2 for 4 s from 10 m/s, then holds 8 m/s, far behind a 12 m/s
+    # leader: "brake for 4 s, then hold" is one of the proposals, so the oracle, handed the real
+    # follower's path by eval-cf, drives it within the replanning's slack (a planner without the
+    # reference would not know it; a reference held at the pair's end reads as a stop: 2.3 m)
+    n = 201
+    t = 0.1 * np.arange(n)
+    v_f = np.clip(10.0 - 0.5 * t, 8.0, None)
+    x_f = 100.0 + np.concatenate([[0.0], np.cumsum(0.5 * (v_f[1:] + v_f[:-1]) * 0.1)])
+    pair = make_pair("oracle", x_f, v_f, 200.0 + 12.0 * t, np.full(n, 12.0))
+    r = replay_pair(pair, make_planner("expert_projection"))
+    assert r.collision_free
+    assert r.spacing_rmse_m < 0.5 and r.speed_rmse_mps < 0.1
+    assert replay_pair(pair, make_planner("constant_speed")).spacing_rmse_m > 5.0
