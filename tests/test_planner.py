@@ -206,3 +206,15 @@ def test_route_keeping_drops_rejoin_paths_that_leave_a_tight_turn():
         assert (d < 0.3 + 1.0 + 0.6) is ok  # (+0.6: vertex spacing and the 0.5 s sampling)
         assert (res.info["route_strays_dropped"] > 0) is ok
     assert d > 2.0
+
+
+def test_config_options_may_be_mappings_as_read_from_json():
+    from driveirl.planner import DriveIRLPlanner
+    from driveirl.safety import SafetyConfig
+
+    p = DriveIRLPlanner(safety_cfg={"brake_decel": 3.5}, ttc_check_cfg=None)
+    assert p.safety_cfg == SafetyConfig(brake_decel=3.5)
+    with pytest.raises(TypeError, match="safety_cfg: unknown SafetyConfig fields \\['brake'\\]"):
+        DriveIRLPlanner(safety_cfg={"brake": 3.5})
+    with pytest.raises(TypeError, match="safety_cfg must be a mapping"):
+        DriveIRLPlanner(safety_cfg=3.5)
