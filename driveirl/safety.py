@@ -32,7 +32,7 @@ pedestrians, side impacts). No oriented-box overlap between the modified ego and
 of that world at any time step.
 
 A stopped ego is not at fault (ours, as nuPlan's at-fault rules): the time steps at which the
-modified ego is at most ``stopped_speed`` (0.05 m/s) fast are left out of both checks. A
+modified ego is at most ``stopped_speed`` (0.005 m/s: standing) fast are left out of both checks. A
 pedestrian walking past 1 m in front of a car waiting at a crosswalk, or a car merging into a
 standing ego, is not something the ego can avoid by braking; counting it rejected every
 proposal, stopping included, exactly while the ego waited (takeovers for "no safe proposal" at
@@ -84,7 +84,7 @@ class SafetyConfig:
     collision_weight: float = 1.5  # [m/s] violation per second of box overlap
     ignore_followers: bool = True  # do not count a follower running into the ego (check 2)
     follower_yaw: float = np.pi / 4  # [rad] heading difference for a follower
-    stopped_speed: float = 0.05  # [m/s] time steps with the modified ego at most this fast are not checked
+    stopped_speed: float = 0.005  # [m/s] time steps with the modified ego at most this fast are not checked
     check_now: bool = False  # check t = 0 too (the same state for every proposal)
 
 
