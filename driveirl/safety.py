@@ -32,7 +32,11 @@ pedestrians, side impacts). No oriented-box overlap between the modified ego and
 of that world at any time step.
 
 A stopped ego is not at fault (ours, as nuPlan's at-fault rules): the time steps at which the
-modified ego is at most ``stopped_speed`` (0.005 m/s: standing) fast are left out of both checks. A
+modified ego is at most ``stopped_speed`` (0.05 m/s) fast and braking or standing are left out
+of both checks. A slow ego that holds or gains speed is creeping, and is checked: exempt, a
+planner that followed its plans exactly crept at 0.04 m/s to 0.11 m behind a stopped car, and
+with "standing" at 0.005 m/s instead, a hard brake's last sample before its stop (0.045 m/s
+at -5 m/s^2) was judged and a merging car left nothing safe (paper_test start_from_stop/000). A
 pedestrian walking past 1 m in front of a car waiting at a crosswalk, or a car merging into a
 standing ego, is not something the ego can avoid by braking; counting it rejected every
 proposal, stopping included, exactly while the ego waited (takeovers for "no safe proposal" at
@@ -72,6 +76,9 @@ from driveirl.api import AgentKind
 from driveirl.proposals import PredictedAgents, ProposalSet
 
 
+CREEP_SPEED = 1e-3  # [m/s] slower than this an ego counts as standing whatever its acceleration
+
+
 @dataclass(frozen=True)
 class SafetyConfig:
     follow_time: float = 1.0  # [s] the proposal is followed unchanged this long
@@ -84,7 +91,7 @@ class SafetyConfig:
     collision_weight: float = 1.5  # [m/s] violation per second of box overlap
     ignore_followers: bool = True  # do not count a follower running into the ego (check 2)
     follower_yaw: float = np.pi / 4  # [rad] heading difference for a follower
-    stopped_speed: float = 0.005  # [m/s] time steps with the modified ego at most this fast are not checked
+    stopped_speed: float = 0.05  # [m/s] time steps with the modified ego at most this fast (and braking or standing) are not checked
     check_now: bool = False  # check t = 0 too (the same state for every proposal)
 
 
@@ -280,7 +287,9 @@ def safety_filter(
     # Check 1: distance to the track ahead
     ah = track_ahead(mod.xy, mod.yaw, ego_length, ego_width, checked,
                      lateral_margin=cfg.lateral_margin, max_range=cfg.gap_range, pre=pre)
-    moving = mod.v > cfg.stopped_speed  # (P, T): a standing ego is not at fault
+    # (P, T): a standing or stopping ego is not at fault; a slow one that holds or gains speed is
+    # creeping, and is checked (exempt, it crept into a stopped car replan after replan)
+    moving = (mod.v > cfg.stopped_speed) | ((mod.v > CREEP_SPEED) & (mod.a >= 0.0))
     if not cfg.check_now and T:
         moving[:, 0] = False  # the present is no choice
     min_gap = np.where(moving, ah.gap, np.inf).min(axis=1) if T else np.full(P, np.inf)

@@ -149,17 +149,20 @@ def test_a_standing_ego_is_not_at_fault():
 
 def test_a_creeping_ego_is_not_standing():
     # 1.2 m behind a stopped car at 0.04 m/s: holding that speed creeps into it (0.04 m per
-    # second, replan after replan) and is rejected; braking to a stop at once is safe. With the
-    # old 0.05 m/s "standing" threshold every step of the creep went unchecked: a planner that
-    # followed its plans exactly crept to 0.11 m behind a stopped car
+    # second, replan after replan) and is rejected; braking to a stop at once is safe. When every
+    # step under 0.05 m/s counted as standing the creep went unchecked: a planner that followed
+    # its plans exactly crept to 0.11 m behind a stopped car
     p = proposals(0.04, [0.0, -1.0])
     lead = stationary(EGO_L / 2 + 1.2 + 2.0, 0.0, p.t)
     res = safety_filter(p, lead, EGO_L, EGO_W)
     assert not res.safe[0] and res.safe[1]
-    tau = (0.04 / (J / 2)) ** 0.5  # after 1 s at 0.04 m/s the jerk-limited ramp stops it in tau
-    creep = 0.04 * 1.0 + 0.04 * tau - J * tau ** 3 / 6
-    assert res.min_gap[0] == pytest.approx(1.2 - creep, abs=1e-3)
-    assert safety_filter(p, lead, EGO_L, EGO_W, SafetyConfig(stopped_speed=0.05)).safe[0]
+    # judged up to t = 1 s, the last step it holds 0.04 m/s (the modifier's ramp after it stops)
+    assert res.min_gap[0] == pytest.approx(1.2 - 0.04 * 1.0, abs=1e-6)
+    # a hard brake's last sample before its stop (0.045 m/s at -5 m/s^2) is stopping, not creeping
+    hard = proposals(0.545, [-5.0])
+    assert hard.v[0, 1] == pytest.approx(0.045) and hard.a[0, 1] < 0.0
+    close = stationary(EGO_L / 2 + 0.03 + 1.2 + 2.0, 0.0, hard.t)  # 1.2 m once it has stopped
+    assert safety_filter(hard, close, EGO_L, EGO_W).safe[0]
 
 
 def test_the_present_state_is_not_judged():
