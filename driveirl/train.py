@@ -90,7 +90,7 @@ from driveirl.proposals import ProposalSet
 from driveirl.safety import SafetyConfig, safety_filter
 from driveirl.yamlfile import read_mapping
 
-CACHE_VERSION = 2  # 2: stop lines carry their heading in training scenes (demos.signals_at); a standing ego is not at fault
+CACHE_VERSION = 3  # 2: stop lines carry their heading in training scenes (demos.signals_at); a standing ego is not at fault; 3: a creeping one is (safety.py)
 AUG_NOISE = {"low": (1.2, 0.8, 0.1, 0.1), "high": (2.5, 1.5, 0.3, 0.2), "none": (0.0, 0.0, 0.0, 0.0)}
 YAW_WEIGHT = 2.5  # [m/rad] "l2 with yaw"
 LABEL_CHOICES = {"label_set": ("safe", "all"), "projection": ("l2", "l2_yaw"),
