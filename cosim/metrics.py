@@ -535,6 +535,9 @@ def compute_metrics(log: RunLog, expert: RunLog | None = None) -> dict:
         "any_collision": bool(col.any_collision),
         "first_collision_t_s": None if col.first_step is None else float(log.t[col.first_step]) - t0,
         "first_front_collision_t_s": float(log.t[front_steps[0]]) - t0 if front_steps.size else None,
+        # SUMO's expert drove then (an expert run, or a takeover recovery), not the planner
+        "first_front_collision_by_expert": (bool(int(log.ego_mode[front_steps[0]]) != MODE_PLANNER)
+                                            if front_steps.size else None),
         "offroad": not not_offroad,
         "offroad_max_m": offroad_max,
         "min_ttc_s": _f(ttc_min),

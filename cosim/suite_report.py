@@ -203,6 +203,9 @@ def _group(recs: list[dict]) -> dict:
         for name, c in _reasons_of(r).items():
             reasons[name] = reasons.get(name, 0) + c
     coll = sum(bool(m.get("collision")) for m in ms)
+    # of those, the runs whose first front collision came while SUMO's expert drove a takeover recovery
+    coll_rec = sum(bool(r["metrics"].get("collision")) and _takeover_count(r) > 0
+                   and bool(r["metrics"].get("first_front_collision_by_expert")) for r in ok)
     tail = sum(bool(m.get("tailgate")) for m in ms)
     l2 = [m.get("l2_yaw_m") for m in ms if m.get("l2_yaw_m") is not None]
     out = {
@@ -213,7 +216,7 @@ def _group(recs: list[dict]) -> dict:
         "takeovers": k, "takeover_reasons": dict(sorted(reasons.items())),
         "runs_with_takeover": sum(_takeover_count(r) > 0 for r in ok),
         **_rate_block(k, auto),
-        "collisions": coll, "collision_rate": _share(coll, len(ok)),
+        "collisions": coll, "collision_rate": _share(coll, len(ok)), "collisions_in_recovery": coll_rec,
         "tailgates": tail, "tailgate_rate": _share(tail, len(ok)),
         **{f"mean_{s}": _mean([m.get(s) for m in ms]) for s in SCORES},
         "mean_l2_yaw_m": _mean(l2), "l2_yaw_runs": len(l2),
@@ -435,7 +438,9 @@ def _takeover_cells(g: dict) -> list:
 
 
 def _score_cells(g: dict) -> list:
-    return [_pct(g["collision_rate"]), _pct0(g["tailgate_rate"]), _f(g["mean_safety"]),
+    rec = g.get("collisions_in_recovery") or 0
+    coll = _pct(g["collision_rate"]) + (f"; {rec} of {g['collisions']} in takeover recovery" if rec else "")
+    return [coll, _pct0(g["tailgate_rate"]), _f(g["mean_safety"]),
             _f(g["mean_comfort"]), _f(g["mean_progress"]), _f(g["mean_l2_yaw_m"]), _f(g["mean_nuplan_score"])]
 
 

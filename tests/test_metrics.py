@@ -1,4 +1,5 @@
 """Unit tests of cosim.metrics on synthetic run logs with hand-computable answers (no SUMO)."""
+import dataclasses
 import json
 
 import math
@@ -7,7 +8,7 @@ import numpy as np
 import pytest
 
 from cosim import metrics as M
-from driveirl.runlog import MODE_PLANNER, RunLog
+from driveirl.runlog import MODE_EXPERT, MODE_PLANNER, RunLog
 from driveirl.geometry import wrap_angle
 
 DT = 0.1
@@ -157,6 +158,20 @@ def test_front_collision():
     assert m["nuplan_score"] == 0.0
     assert m["nuplan_no_at_fault_collision"] == 0.0
     assert m["min_ttc_s"] == 0.0  # overlapping while moving -> TTC 0
+
+
+def test_first_front_collision_by_expert_says_who_drove_then():
+    # the agent 4 m ahead overlaps from step 3 on; the planner drives steps 0-1, SUMO's expert 2-5
+    T = 6
+    ax = np.array([20.0, 12.0, 8.0, 4.0, 4.0, 4.0])
+    log = make_log(np.zeros((T, 2)), ego_v=1.0, agents_xy=np.stack([ax, np.zeros(T)], 1)[:, None, :])
+    assert M.compute_metrics(log)["first_front_collision_by_expert"] is False
+    mode = np.full(T, MODE_PLANNER, np.int8)
+    mode[2:] = MODE_EXPERT
+    m = M.compute_metrics(dataclasses.replace(log, ego_mode=mode))
+    assert m["collision"] and m["first_front_collision_t_s"] == pytest.approx(0.3)
+    assert m["first_front_collision_by_expert"] is True
+    assert M.compute_metrics(make_log(np.zeros((T, 2)), ego_v=1.0))["first_front_collision_by_expert"] is None
 
 
 def test_rear_collision_is_not_front():

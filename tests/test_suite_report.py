@@ -58,6 +58,18 @@ def test_poisson_ci_known_values():
         S.poisson_ci(-1, 1.0)
 
 
+def test_collisions_in_takeover_recovery_are_counted_and_shown():
+    crash = rec("idm", "cut_in", 0, takeovers=["ttc"], collision=True)
+    crash["metrics"]["first_front_collision_by_expert"] = True  # SUMO's expert, after the takeover
+    own = rec("idm", "cut_in", 1, collision=True)
+    own["metrics"]["first_front_collision_by_expert"] = False
+    s = S.summarize([crash, own, rec("idm", "cut_in", 2)])
+    g = s["planners"]["idm"]
+    assert g["collisions"] == 2 and g["collisions_in_recovery"] == 1
+    assert S._score_cells(g)[0].endswith("; 1 of 2 in takeover recovery")
+    assert S.summarize([own])["planners"]["idm"]["collisions_in_recovery"] == 0
+
+
 def test_binomial_ci_known_values():
     assert S.binomial_ci(0, 10) == pytest.approx((0.0, 0.0, 1 - 0.025 ** 0.1))
     assert S.binomial_ci(10, 10) == pytest.approx((1.0, 0.025 ** 0.1, 1.0))
