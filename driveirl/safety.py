@@ -91,7 +91,7 @@ class SafetyConfig:
     collision_weight: float = 1.5  # [m/s] violation per second of box overlap
     ignore_followers: bool = True  # do not count a follower running into the ego (check 2)
     follower_yaw: float = np.pi / 4  # [rad] heading difference for a follower
-    stopped_speed: float = 0.05  # [m/s] time steps with the modified ego at most this fast (and braking or standing) are not checked
+    stopped_speed: float = 0.05  # [m/s] steps this slow, braking or standing, are not checked
     check_now: bool = False  # check t = 0 too (the same state for every proposal)
 
 
