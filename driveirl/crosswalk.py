@@ -11,8 +11,8 @@ pedestrian (speed >= ``walking_speed``) is on the polygon (within ``on_crosswalk
 measured across the route at the crossing point, either within ``near_m`` of the ego's half
 width or heading toward the route within ``approach_m``. A proposal *yields* when its modified
 (follow 1 s, then brake) trajectory keeps the ego's front corners and front bumper out of every
-blocked polygon while it moves; a crosswalk the ego's front is already ``committed_m`` deep in
-at t = 0 is cleared, not yielded to. Standing pedestrians are left to the filter's box checks
+blocked polygon while it moves or creeps; a crosswalk the ego's front is already
+``committed_m`` deep in at t = 0 is cleared, not yielded to. Standing pedestrians are left to the filter's box checks
 (one waiting on a median island is not in the way). Pure numpy over proposals x time x polygon
 edges.
 """
@@ -24,6 +24,7 @@ import numpy as np
 
 from driveirl.api import AgentKind, Agents, Route
 from driveirl.geometry import box_corners, point_segment_distance
+from driveirl.safety import can_be_at_fault
 
 
 @dataclass(frozen=True)
@@ -112,11 +113,12 @@ def blocked_crosswalks(crosswalks, route: Route, agents: Agents, ego_width: floa
     return out
 
 
-def enters_blocked(polys, xy: np.ndarray, yaw: np.ndarray, v: np.ndarray, ego_length: float,
+def enters_blocked(polys, xy: np.ndarray, yaw: np.ndarray, v: np.ndarray, a: np.ndarray, ego_length: float,
                    ego_width: float, stopped_speed: float = 0.05,
                    committed_m: float = CrosswalkConfig.committed_m) -> np.ndarray:
-    """(P,) bool: the trajectories (xy (P, T, 2), yaw, v (P, T)) put the ego's front corners or
-    front bumper centre into one of ``polys`` at a time step where it moves. A polygon the
+    """(P,) bool: the trajectories (xy (P, T, 2), yaw, v, a (P, T)) put the ego's front corners or
+    front bumper centre into one of ``polys`` at a time step where it moves or creeps
+    (:func:`driveirl.safety.can_be_at_fault`). A polygon the
     front bumper centre is already ``committed_m`` deep in at t = 0 is left out (the ego clears
     it); a nose just over the edge after a stop still yields."""
     P = xy.shape[0]
@@ -125,7 +127,7 @@ def enters_blocked(polys, xy: np.ndarray, yaw: np.ndarray, v: np.ndarray, ego_le
         return out
     fl, fr = np.moveaxis(box_corners(xy, yaw, ego_length, ego_width)[..., :2, :], -2, 0)  # (P, T, 2)
     front = np.stack([fr, 0.5 * (fl + fr), fl], axis=2)  # (P, T, 3, 2): right, bumper centre, left
-    moving = v > stopped_speed
+    moving = can_be_at_fault(v, a, stopped_speed)
     for poly in polys:
         f0 = front[:1, 0, 1]  # (1, 2): the front bumper centre now
         if points_in_polygon(f0, poly)[0] and _boundary_distance(f0, poly)[0] >= committed_m:

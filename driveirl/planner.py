@@ -287,7 +287,7 @@ class DriveIRLPlanner:
         if not blocked:
             return 0, False
         mod = sres.modified
-        enters = enters_blocked(blocked, mod.xy, mod.yaw, mod.v, inp.ego.length, inp.ego.width,
+        enters = enters_blocked(blocked, mod.xy, mod.yaw, mod.v, mod.a, inp.ego.length, inp.ego.width,
                                 self.safety_cfg.stopped_speed, self.crosswalk_cfg.committed_m)
         return len(blocked), _narrow(safe, ~enters) > 0
 

@@ -79,6 +79,13 @@ from driveirl.proposals import PredictedAgents, ProposalSet
 CREEP_SPEED = 1e-3  # [m/s] slower than this an ego counts as standing whatever its acceleration
 
 
+def can_be_at_fault(v: np.ndarray, a: np.ndarray, stopped_speed: float) -> np.ndarray:
+    """Per step: the ego moves faster than ``stopped_speed`` [m/s], or slower but holds or gains
+    speed (creeping). A standing or stopping ego is not at fault; a creeping one is (exempt, it
+    crept into a stopped car replan after replan)."""
+    return (v > stopped_speed) | ((v > CREEP_SPEED) & (a >= 0.0))
+
+
 @dataclass(frozen=True)
 class SafetyConfig:
     follow_time: float = 1.0  # [s] the proposal is followed unchanged this long
@@ -287,9 +294,7 @@ def safety_filter(
     # Check 1: distance to the track ahead
     ah = track_ahead(mod.xy, mod.yaw, ego_length, ego_width, checked,
                      lateral_margin=cfg.lateral_margin, max_range=cfg.gap_range, pre=pre)
-    # (P, T): a standing or stopping ego is not at fault; a slow one that holds or gains speed is
-    # creeping, and is checked (exempt, it crept into a stopped car replan after replan)
-    moving = (mod.v > cfg.stopped_speed) | ((mod.v > CREEP_SPEED) & (mod.a >= 0.0))
+    moving = can_be_at_fault(mod.v, mod.a, cfg.stopped_speed)  # (P, T)
     if not cfg.check_now and T:
         moving[:, 0] = False  # the present is no choice
     min_gap = np.where(moving, ah.gap, np.inf).min(axis=1) if T else np.full(P, np.inf)

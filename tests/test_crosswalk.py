@@ -60,17 +60,25 @@ def test_enters_blocked_front_corners_while_moving():
                    [70.0, 73.0, 76.0, 77.5, 77.7]])   # front at 80.1 at the end: enters
     xy = np.stack([xs, np.zeros_like(xs)], -1)
     v = np.ones((3, T))
+    a = np.zeros((3, T))
     yaw = np.zeros((3, T))
-    out = enters_blocked([CW], xy, yaw, v, ego_length=4.8, ego_width=1.9)
+    out = enters_blocked([CW], xy, yaw, v, a, ego_length=4.8, ego_width=1.9)
     assert out.tolist() == [False, True, True]
     v_stopped = v.copy()
     v_stopped[2, -1] = 0.0  # standing when it touches: not entering while moving
-    assert enters_blocked([CW], xy, yaw, v_stopped, 4.8, 1.9).tolist() == [False, True, False]
+    assert enters_blocked([CW], xy, yaw, v_stopped, a, 4.8, 1.9).tolist() == [False, True, False]
+    # touching it at 0.04 m/s: braking there is stopping, holding that speed is creeping in
+    v_slow = v.copy()
+    v_slow[2, -1] = 0.04
+    a_brake = a.copy()
+    a_brake[2, -1] = -1.0
+    assert enters_blocked([CW], xy, yaw, v_slow, a_brake, 4.8, 1.9).tolist() == [False, True, False]
+    assert enters_blocked([CW], xy, yaw, v_slow, a, 4.8, 1.9).tolist() == [False, True, True]
     # 1.5 m deep in the crosswalk at t = 0: it is cleared, not yielded to; a nose 0.5 m in
     # after a stop still yields
     # (the rows start with the front bumper at 72.4)
-    assert not enters_blocked([CW], xy + np.array([81.5 - 72.4, 0.0]), yaw, v, 4.8, 1.9).any()
-    assert enters_blocked([CW], xy + np.array([80.5 - 72.4, 0.0]), yaw, v, 4.8, 1.9).all()
+    assert not enters_blocked([CW], xy + np.array([81.5 - 72.4, 0.0]), yaw, v, a, 4.8, 1.9).any()
+    assert enters_blocked([CW], xy + np.array([80.5 - 72.4, 0.0]), yaw, v, a, 4.8, 1.9).all()
 
 
 def _scene(ego_x, ego_v, peds):
