@@ -78,10 +78,12 @@ def _narrow(safe: np.ndarray, ok: np.ndarray) -> int:
 
 
 def as_config(cls, value, name: str):
-    """``value`` as a ``cls`` config: None, an instance, or a mapping of its fields (planner options
-    read from JSON / YAML, e.g. ``{"safety_cfg": {"brake_decel": 3.5}}``); ``TypeError`` naming
-    the option and the unknown fields otherwise."""
-    if value is None or isinstance(value, cls):
+    """``value`` as a ``cls`` config: None (the defaults), an instance, or a mapping of its fields
+    (planner options read from JSON / YAML, e.g. ``{"safety_cfg": {"brake_decel": 3.5}}``);
+    ``TypeError`` naming the option and the unknown fields otherwise."""
+    if value is None:
+        return cls()
+    if isinstance(value, cls):
         return value
     if not isinstance(value, dict):
         raise TypeError(f"{name} must be a mapping of {cls.__name__} fields, got {type(value).__name__}")
@@ -122,14 +124,12 @@ class DriveIRLPlanner:
         if torch_threads:  # process-wide: the network is tiny, and intra-op threads on a busy
             torch.set_num_threads(int(torch_threads))  # machine made plan calls 50x slower
         self.use_safety_filter = bool(safety_filter)
-        self.proposal_cfg = as_config(ProposalConfig, proposal_cfg, "proposal_cfg") or ProposalConfig()
-        self.prediction_cfg = as_config(PredictionConfig, prediction_cfg, "prediction_cfg") or PredictionConfig()
-        self.safety_cfg = as_config(SafetyConfig, safety_cfg, "safety_cfg") or SafetyConfig()
-        self.crosswalk_cfg = ((as_config(CrosswalkConfig, crosswalk_cfg, "crosswalk_cfg") or CrosswalkConfig())
-                              if crosswalk_yield else None)
+        self.proposal_cfg = as_config(ProposalConfig, proposal_cfg, "proposal_cfg")
+        self.prediction_cfg = as_config(PredictionConfig, prediction_cfg, "prediction_cfg")
+        self.safety_cfg = as_config(SafetyConfig, safety_cfg, "safety_cfg")
+        self.crosswalk_cfg = as_config(CrosswalkConfig, crosswalk_cfg, "crosswalk_cfg") if crosswalk_yield else None
         self.route_margin_m = None if route_margin_m is None else float(route_margin_m)  # [m]
-        self.ttc_check_cfg = ((as_config(TTCCheckConfig, ttc_check_cfg, "ttc_check_cfg") or TTCCheckConfig())
-                              if ttc_check else None)
+        self.ttc_check_cfg = as_config(TTCCheckConfig, ttc_check_cfg, "ttc_check_cfg") if ttc_check else None
         self.agent_range_m = float(agent_range_m)  # [m] road users farther than this are ignored
         self.scorer = scorer
         self.model = None
