@@ -214,6 +214,7 @@ def evaluate_suite(exp: Experiment, name: str, options: dict, root: Path = RESUL
     if not link.exists():
         link.parent.mkdir(parents=True, exist_ok=True)
         link.symlink_to(shared.resolve())
+    resumed = len((folder / "results.jsonl").read_text().splitlines()) if resume else 0
     cmd = _cosim() + ["suite", str(own), "--out", str(folder)] + (["--resume"] if resume else [])
     log(f"[{exp.name}] evaluating {name} {options} on {suite_p.name} -> {folder}")
     wall0, cpu0 = time.perf_counter(), _cpu_children()
@@ -223,7 +224,7 @@ def evaluate_suite(exp: Experiment, name: str, options: dict, root: Path = RESUL
         raise RuntimeError(f"cosim suite failed for {name} (exit {proc.returncode}): "
                            f"{proc.stdout.strip().splitlines()[-1] if proc.stdout.strip() else ''}; see {folder}/suite_stdout.txt")
     cost = {"wall_s": round(time.perf_counter() - wall0, 1), "cpu_s": round(_cpu_children() - cpu0, 1),
-            "command": " ".join(cmd[2:])}
+            "resumed_runs": resumed, "command": " ".join(cmd[2:])}  # runs an interrupted pass did: not timed
     cost_p.write_text(json.dumps(cost))
     return _planner_block(json.loads(summary_p.read_text())), cost
 
@@ -387,7 +388,9 @@ def render_table(t: dict) -> str:
         if "train" in r:
             parts.append(f"train {r['train']['cpu_s'] / 60:.1f} CPU min ({r['train']['wall_s'] / 60:.1f} wall)")
         if "eval" in r:
-            parts.append(f"suite {r['eval']['cpu_s'] / 60:.1f} CPU min ({r['eval']['wall_s'] / 60:.1f} wall)")
+            k = r["eval"].get("resumed_runs", 0)
+            parts.append(f"suite {r['eval']['cpu_s'] / 60:.1f} CPU min ({r['eval']['wall_s'] / 60:.1f} wall"
+                         + (f"; {k} run{'s' if k != 1 else ''} of an interrupted earlier pass not counted)" if k else ")"))
         if "eval_cf" in r:
             parts.append(f"eval-cf {r['eval_cf']['cpu_s'] / 60:.1f} CPU min")
         if parts:

@@ -77,6 +77,14 @@ def test_tiny_experiment_end_to_end_and_cached(tmp_path):
     t2 = run_experiment(TINY, root, tables, log=logs.append)
     assert not any("training" in s or "evaluating" in s for s in logs), logs
     assert render_table(t2) == render_table(t)
+    # an interrupted evaluation resumes, and its cost says which runs it did not time
+    out = Path(idm["eval"]["command"].split("--out ")[1].split()[0])
+    (out / "summary.json").unlink()
+    (out / "cost.json").unlink()
+    (out / "results.jsonl").write_text((out / "results.jsonl").read_text().splitlines(keepends=True)[0])
+    t3 = run_experiment(TINY, root, tables, log=logs.append)
+    assert t3["rows"][1]["eval"]["resumed_runs"] == 1 and t3["rows"][1]["metrics"] == idm["metrics"]
+    assert "1 run of an interrupted earlier pass not counted" in render_table(t3)
 
 
 def test_per_tag_and_trajectory_set_tables_from_the_test_split(tmp_path):
