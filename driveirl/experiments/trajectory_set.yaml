@@ -16,4 +16,8 @@ notes: >-
   with the score replaced by an oracle that picks, at every replan, the safe proposal with the
   least average L2 to the expert run's future from the same time; the ceiling of any scorer on
   this trajectory set. Without the filter every proposal is eligible. The paper's numbers are
-  6 s scenarios; ours are the 25-60 s ablation suite runs.
+  6 s scenarios; ours are the 25-60 s ablation suite runs. The Expert's collision (stop_and_go/001,
+  at 26.8 s) is SUMO's own: its EIDM driver accelerates at 1.3 m/s^2 past the scripted lead while
+  the lead, at 3 m/s, changes lanes out of its way (continuous lane changes of 2 s, so the lead's
+  heading is 0.4 rad off the lane); the lead's rear is still in the ego's lane, 2 m ahead of the
+  ego's centre.
