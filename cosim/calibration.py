@@ -49,6 +49,7 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
+from driveirl.argtypes import int_at_least
 from driveirl.data.ngsim import Pair, load_pairs
 from driveirl.data.split import split_of
 
@@ -481,15 +482,15 @@ def add_calibrate_parser(subparsers) -> argparse.ArgumentParser:
                     "pairs; writes cosim/expert_params.json.")
     p.add_argument("--pairs", default=None,
                    help="vendored folder (default driveirl/data/ngsim_i80), a pairs.npz, or the shared format folder")
-    p.add_argument("--budget", type=int, default=1500, help="objective evaluations of the search (default 1500)")
-    p.add_argument("--search-pairs", type=int, default=0,
+    p.add_argument("--budget", type=int_at_least(1), default=1500, help="objective evaluations of the search (default 1500)")
+    p.add_argument("--search-pairs", type=int_at_least(0), default=0,
                    help="training pairs used in the search (deterministic subsample; default 0 = all)")
     p.add_argument("--params", nargs="*", default=None,
                    help=f"attributes to fit as NAME:LO:HI (default {' '.join(f'{k}:{lo}:{hi}' for k, (lo, hi) in DEFAULT_BOUNDS.items())})")
-    p.add_argument("--polish", type=int, default=200,
+    p.add_argument("--polish", type=int_at_least(0), default=200,
                    help="Nelder-Mead evaluations after the DE search (default 200, 0 = none)")
     p.add_argument("--seed", type=int, default=0, help="optimizer and subsample seed (default 0)")
-    p.add_argument("--workers", type=int, default=2, help="processes for the search (default 2; same result for any)")
+    p.add_argument("--workers", type=int_at_least(1), default=2, help="processes for the search (default 2; same result for any)")
     p.add_argument("--out", default=str(EXPERT_PARAMS_PATH), help=f"output JSON (default {EXPERT_PARAMS_PATH})")
     p.set_defaults(func=main_calibrate)
     return p
@@ -499,8 +500,6 @@ def main_calibrate(args) -> int:
     try:
         bounds = parse_param_bounds(args.params)
         pairs = load_pairs(args.pairs)
-        if args.budget < 1:
-            raise ValueError("--budget must be >= 1")
         if not split_parts(pairs)["train"]:
             raise ValueError("no training pairs (split_of(pair_id) == 'train') among the pairs")
     except (FileNotFoundError, ValueError, KeyError) as err:

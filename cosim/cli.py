@@ -6,6 +6,8 @@ import argparse
 import sys
 from pathlib import Path
 
+from driveirl.argtypes import OneLineParser, int_at_least
+
 
 class UsageError(Exception):
     pass
@@ -107,12 +109,12 @@ def _cmd_networks(args) -> int:
 
 
 def build_parser() -> argparse.ArgumentParser:
-    p = argparse.ArgumentParser(prog="cosim", description="closed-loop SUMO co-simulation for the DriveIRL planner")
+    p = OneLineParser(prog="cosim", description="closed-loop SUMO co-simulation for the DriveIRL planner")
     sub = p.add_subparsers(dest="command", required=True)
     r = sub.add_parser("run", help="run one scenario in closed loop and print its metrics")
     r.add_argument("scenario", help="scenario YAML file")
     r.add_argument("--planner", help="driveirl | idm | constant_speed | expert | expert_projection | module:Class (default: the scenario's)")
-    r.add_argument("--variant", type=int, help="draw the randomizable parameters of variant N (default: their defaults)")
+    r.add_argument("--variant", type=int_at_least(0), help="draw the randomizable parameters of variant N (default: their defaults)")
     r.add_argument("--seed", type=int, help="override the scenario seed")
     r.add_argument("--duration", type=float, help="override duration_s [s]")
     r.add_argument("--no-safety-filter", action="store_true", help="DriveIRL without its safety filter")
@@ -123,7 +125,7 @@ def build_parser() -> argparse.ArgumentParser:
     rc = sub.add_parser("record", help="record SUMO-expert demonstrations (scenarios/record/*.yaml)")
     rc.add_argument("config", help="record config YAML, e.g. scenarios/record/record_default.yaml")
     rc.add_argument("--out", help="dataset folder (default: the config's out, results/cache/demos/sumo_expert)")
-    rc.add_argument("--workers", type=int, help="parallel SUMO processes (default: the config's, 2)")
+    rc.add_argument("--workers", type=int_at_least(1), help="parallel SUMO processes (default: the config's, 2)")
     rc.set_defaults(func=_cmd_record)
     rp = sub.add_parser("report", help="(re)write the report of a run folder: report.md, report.html, replay.gif")
     rp.add_argument("run_dir", help="a folder written by cosim run")
@@ -132,7 +134,7 @@ def build_parser() -> argparse.ArgumentParser:
     su = sub.add_parser("suite", help="run a stress suite (scenarios/suites/*.yaml) and write its takeover-rate report")
     su.add_argument("suite", help="suite YAML, e.g. scenarios/suites/smoke.yaml")
     su.add_argument("--out", help="suite folder (default results/suites/<name>)")
-    su.add_argument("--workers", type=int, help="parallel runs (default: the suite's)")
+    su.add_argument("--workers", type=int_at_least(1), help="parallel runs (default: the suite's)")
     su.add_argument("--backend", choices=("local", "ray"), default="local", help="local worker processes (default) or Ray")
     su.add_argument("--address", help="Ray cluster address (with --backend ray; default: a local Ray)")
     su.add_argument("--resume", action="store_true", help="finish an interrupted suite: skip the runs already in results.jsonl")
@@ -141,7 +143,7 @@ def build_parser() -> argparse.ArgumentParser:
     su.set_defaults(func=_cmd_suite)
     bs = sub.add_parser("bench-suite", help="suite throughput (simulated s per wall s) with 1 and 2 workers")
     bs.add_argument("suite", help="suite YAML, e.g. scenarios/suites/smoke.yaml")
-    bs.add_argument("--workers", type=int, nargs="+", default=[1, 2], help="worker counts to time (default: 1 2)")
+    bs.add_argument("--workers", type=int_at_least(1), nargs="+", default=[1, 2], help="worker counts to time (default: 1 2)")
     bs.add_argument("--out", help="scratch folder (default: a new temporary folder)")
     bs.set_defaults(func=_cmd_bench_suite)
     n = sub.add_parser("networks", help="network tools")

@@ -265,7 +265,7 @@ class Scenario(_Model):
     network: str = Field(description="folder under networks/")
     duration_s: float = Field(gt=0.0, le=3600.0)
     step_s: float = Field(0.1, gt=0.0, le=1.0)
-    seed: int = Field(0, ge=0)
+    seed: int = Field(0, ge=0, le=2**31 - 1, description="SUMO's --seed (a C int); variant v runs seed + v")
     warmup_s: float = Field(20.0, ge=0.0, description="[s] background traffic runs before the ego enters")
     ego: EgoSpec
     traffic: Traffic = Traffic()

@@ -37,6 +37,7 @@ import numpy as np
 
 from driveirl.api import (AgentKind, Agents, EgoState, Lane, MapContext, PlannerInput, Route,
                           Trajectory)
+from driveirl.argtypes import int_at_least, json_object
 from driveirl.data.ngsim import Pair, load_pairs, select_split
 
 DT_S = 0.1  # [s] replanning and replay step (the data's 10 Hz)
@@ -333,13 +334,13 @@ def add_eval_cf_parser(subparsers) -> argparse.ArgumentParser:
                         "or a folder in the original format (manifest.csv + CSVs in feet)")
     p.add_argument("--planner", default="idm",
                    help="idm | idm_ngsim | constant_speed | driveirl | module:Class (default idm)")
-    p.add_argument("--planner-options", default=None, help="planner options as a JSON object")
+    p.add_argument("--planner-options", type=json_object, default=None, help="planner options as a JSON object")
     p.add_argument("--split", choices=("all", "train", "val", "irl-train", "irl-val", "irl-test"), default="all",
                    help="which pairs: train/val = split_pairs (80/20 by pair-id hash), irl-* = the DriveIRL trainer's 3:1:1 split (default all)")
     p.add_argument("--split-seed", type=int, default=0, help="seed of the split (default 0)")
     p.add_argument("--val-frac", type=float, default=0.2, help="validation fraction (default 0.2)")
-    p.add_argument("--limit", type=int, default=None, help="only the first N pairs of the split")
-    p.add_argument("--workers", type=int, default=1, help="processes (default 1; results do not depend on it)")
+    p.add_argument("--limit", type=int_at_least(1), default=None, help="only the first N pairs of the split")
+    p.add_argument("--workers", type=int_at_least(1), default=1, help="processes (default 1; results do not depend on it)")
     p.add_argument("--no-fast", action="store_true",
                    help="call IDMPlanner.plan() step by step instead of the exact vectorised IDM path")
     p.add_argument("--out", default=None, help="write the JSON report here")
@@ -352,9 +353,7 @@ def main_eval_cf(args) -> int:
     from driveirl.registry import PlannerLoadError
 
     try:
-        options = json.loads(args.planner_options) if args.planner_options else {}
-        if not isinstance(options, dict):
-            raise ValueError("--planner-options must be a JSON object")
+        options = args.planner_options or {}
         pairs = select_split(load_pairs(args.pairs), args.split, seed=args.split_seed, val_frac=args.val_frac)
         if args.limit is not None:
             pairs = pairs[: args.limit]

@@ -77,3 +77,38 @@ def test_bad_training_config_is_one_line_exit_2(tmp_path, capsys, text, needle):
     assert driveirl_main(["train", path]) == 2
     err = capsys.readouterr().err.strip()
     assert needle in err and path in err and "\n" not in err
+
+
+@pytest.mark.parametrize("prog, argv, needle", [
+    ("cosim", ["run", "S", "--variant", "-3"], "argument --variant: expected an integer >= 0, got '-3'"),
+    ("cosim", ["run", "S", "--variant", "x"], "argument --variant: expected an integer >= 0, got 'x'"),
+    ("cosim", ["suite", "S", "--workers", "0"], "argument --workers: expected an integer >= 1, got '0'"),
+    ("cosim", ["bench-suite", "S", "--workers", "1", "0"], "argument --workers: expected an integer >= 1"),
+    ("cosim", ["record", "S", "--workers", "-2"], "argument --workers: expected an integer >= 1"),
+    ("cosim", ["calibrate-expert", "--budget", "0"], "argument --budget: expected an integer >= 1"),
+    ("cosim", ["run"], "the following arguments are required: scenario"),
+    ("driveirl", ["eval-cf", "--limit", "-1"], "argument --limit: expected an integer >= 1, got '-1'"),
+    ("driveirl", ["eval-cf", "--workers", "0"], "argument --workers: expected an integer >= 1"),
+    ("driveirl", ["eval-cf", "--planner-options", "[1]"], "argument --planner-options: expected a JSON object, got '[1]'"),
+    ("driveirl", ["eval-cf", "--planner-options", "{bad"], "argument --planner-options: expected a JSON object"),
+    ("driveirl", ["train", "C", "--epochs", "-1"], "argument --epochs: expected an integer >= 0"),
+    ("driveirl", ["bench", "--iters", "0"], "argument --iters: expected an integer >= 1"),
+])
+def test_bad_options_are_one_line_exit_2(capsys, prog, argv, needle):
+    """Usage errors name the option and what was expected, on one line, before any work."""
+    from driveirl.cli import main as driveirl_main
+
+    with pytest.raises(SystemExit) as exc:
+        (main if prog == "cosim" else driveirl_main)(argv)
+    assert exc.value.code == 2
+    err = capsys.readouterr().err.strip()
+    assert needle in err and err.endswith("--help)")
+    assert "\n" not in err and "usage:" not in err
+
+
+def test_a_variant_past_sumo_seed_range_is_a_scenario_error(tmp_path, capsys):
+    """SUMO's --seed is a C int: seed + variant beyond 2**31 - 1 is refused before SUMO starts."""
+    path = _write(tmp_path, BASE)
+    assert main(["run", path, "--variant", str(2**31), "--out", str(tmp_path / "o")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert path in err and "field 'seed'" in err and "2147483647" in err and "\n" not in err
