@@ -101,6 +101,23 @@ AGENT_RANGE_M = 120.0  # [m] as DriveIRLPlanner.agent_range_m
 
 # ------------------------------------------------------------------------------ config
 
+# Lower bounds of the numeric fields: (bound, strict).
+FIELD_MIN = {"epochs": (0, False), "batch_size": (1, False), "t0_epochs": (1, False), "augment_copies": (1, False),
+             "workers": (1, False), "threads": (1, False), "lr": (0.0, True), "eta_min": (0.0, False),
+             "focal_gamma": (0.0, False), "stride_s": (0.0, True), "accel_aug_mps2": (0.0, False)}
+
+
+def _yaml_number_hint(value) -> str:
+    """PyYAML reads exponents without a dot (1e-3) as strings: say how to write the number."""
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        return ""
+    if not np.isfinite(number):
+        return ""
+    return f" (YAML reads it as text: write {np.format_float_positional(number, trim='-')})"
+
+
 class ConfigError(ValueError):
     """A bad training config; the message is one line naming the file and field."""
 
@@ -181,7 +198,15 @@ class TrainConfig:
         for key, value in d.items():
             default = getattr(TrainConfig, key, None)
             if isinstance(default, (int, float)) and not isinstance(default, bool) and not isinstance(value, (int, float)):
-                raise ConfigError(f"{path}: field '{key}': expected a number, got {value!r}")
+                raise ConfigError(f"{path}: field '{key}': expected a number, got {value!r}" + _yaml_number_hint(value))
+            if isinstance(default, int) and not isinstance(default, bool):
+                if isinstance(value, float) and not value.is_integer():
+                    raise ConfigError(f"{path}: field '{key}': expected an integer, got {value!r}")
+                d[key] = int(value)
+        for key, (lo, strict) in FIELD_MIN.items():
+            if key in d and (d[key] <= lo if strict else d[key] < lo):
+                raise ConfigError(f"{path}: field '{key}': expected a number {'>' if strict else '>='} {lo}, "
+                                  f"got {d[key]!r}")
         for key in ("label_max_end_m", "label_max_l2_m"):
             v = d.get(key)
             if v is not None and (isinstance(v, bool) or not isinstance(v, (int, float)) or v <= 0):
@@ -205,8 +230,6 @@ class TrainConfig:
         v = d.get("init_checkpoint")
         if v is not None and not isinstance(v, str):
             raise ConfigError(f"{path}: field 'init_checkpoint': expected a checkpoint path or null, got {v!r}")
-        if "accel_aug_mps2" in d and d["accel_aug_mps2"] < 0:
-            raise ConfigError(f"{path}: field 'accel_aug_mps2': must be >= 0")
         if "accel_aug_prob" in d and not 0.0 <= d["accel_aug_prob"] <= 1.0:
             raise ConfigError(f"{path}: field 'accel_aug_prob': must be in [0, 1]")
         return TrainConfig(**d)

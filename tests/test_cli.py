@@ -69,6 +69,11 @@ def test_console_script_runs_a_scenario(tmp_path):
     ("bogus: 1\n", "field 'bogus': unknown key"),
     ("epochs: many\n", "field 'epochs': expected a number"),
     ("[1, 2\n", "not valid YAML"),
+    ("lr: 1e-3\n", "field 'lr': expected a number, got '1e-3' (YAML reads it as text: write 0.001)"),
+    ("batch_size: 0\n", "field 'batch_size': expected a number >= 1, got 0"),
+    ("lr: 0\n", "field 'lr': expected a number > 0.0, got 0"),
+    ("epochs: 2.5\n", "field 'epochs': expected an integer, got 2.5"),
+    ("t0_epochs: 0\n", "field 't0_epochs': expected a number >= 1"),
 ])
 def test_bad_training_config_is_one_line_exit_2(tmp_path, capsys, text, needle):
     from driveirl.cli import main as driveirl_main
