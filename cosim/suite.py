@@ -40,6 +40,7 @@ import yaml
 from pydantic import ValidationError
 
 from cosim.scenario import ScenarioError, Suite, deep_merge, format_validation_error, load_scenario, read_yaml
+from driveirl.registry import PlannerLoadError, make_planner
 
 RESULTS = "results.jsonl"
 POLL_S = 0.2  # [s] scheduler poll period
@@ -71,6 +72,12 @@ def load_suite(path: str | Path) -> tuple[Suite, list[Path]]:
         except ScenarioError as err:
             raise SuiteError(f"{path}: field 'families.{i}': {err}") from None
         files.append(found.resolve())
+    for i, p in enumerate(suite.planners):  # an unknown planner or option: one line now, not an error per run
+        if p.name != "expert":
+            try:
+                make_planner(p.name, p.options)
+            except PlannerLoadError as err:
+                raise SuiteError(f"{path}: field 'planners.{i}': {err}") from None
     return suite, files
 
 

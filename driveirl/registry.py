@@ -52,6 +52,8 @@ def make_planner(name: str, options: dict | None = None) -> Planner:
                 f"unknown planner '{name}' (expected one of {', '.join(BUILTIN)}, expert, or module:Class)")
     except TypeError as err:
         raise PlannerLoadError(f"planner '{name}': bad options {sorted(options)}: {err}") from None
+    except FileNotFoundError as err:  # e.g. options: {checkpoint: a path that is not there}
+        raise PlannerLoadError(f"planner '{name}': {err}") from None
     if not isinstance(planner, Planner):
         raise PlannerLoadError(f"planner '{name}' does not implement reset(map, route) and plan(inp)")
     return planner

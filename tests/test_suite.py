@@ -86,6 +86,13 @@ def test_faults_are_error_records_and_the_other_runs_finish(tmp_path):
     ("name: x\nplanners: [{name: idm}]\nfamilies: [{scenario: nope.yaml, variants: 1}]\n", "field 'families.0.scenario'"),
     ("name: x\nplanners: [{name: idm}, {name: idm}]\nfamilies: [{scenario: scenarios/cut_in.yaml, variants: 1}]\n", "labels must be unique"),
     ("name: x\nplanners: [{name: idm}]\nfamilies: [{scenario: scenarios/cut_in.yaml, variants: 1, overrides: {duration_s: -1}}]\n", "field 'families.0'"),
+    # the planners are built once before any run: a bad one is not an error record per run
+    ("name: x\nplanners: [{name: idm}, {name: nosuch}]\nfamilies: [{scenario: scenarios/cut_in.yaml, variants: 1}]\n",
+     "field 'planners.1': unknown planner 'nosuch'"),
+    ("name: x\nplanners: [{name: driveirl, options: {nosuch: 1}}]\nfamilies: [{scenario: scenarios/cut_in.yaml, variants: 1}]\n",
+     "field 'planners.0': planner 'driveirl': bad options"),
+    ("name: x\nplanners: [{name: driveirl, options: {checkpoint: no.pt}}]\nfamilies: [{scenario: scenarios/cut_in.yaml, variants: 1}]\n",
+     "field 'planners.0': planner 'driveirl': checkpoint not found: no.pt"),
 ])
 def test_bad_suites_are_one_line_errors(tmp_path, text, where, capsys):
     p = tmp_path / "bad.yaml"  # scenario paths fall back to the working directory
