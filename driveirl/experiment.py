@@ -264,12 +264,39 @@ def evaluate_cf(exp: Experiment, name: str, options: dict, root: Path = RESULTS)
 
 
 # ---- one experiment ---------------------------------------------------------------------------
+def row_checkpoint(row: Row) -> Path:
+    """The checkpoint of a ``checkpoint:`` row ("default": the shipped one)."""
+    from driveirl.model import default_checkpoint_path
+
+    return default_checkpoint_path() if row.checkpoint == "default" else Path(row.checkpoint)
+
+
+def check_rows(exp: Experiment) -> None:
+    """The base training config, every row's overrides and every row's planner with its options,
+    before any work: ``ExperimentError`` naming the file and row, not a traceback after the rows
+    before it were trained and run."""
+    from driveirl.registry import PlannerLoadError, make_planner
+    from driveirl.train import ConfigError, TrainConfig
+
+    if exp.train_config:
+        try:
+            TrainConfig.load(exp.train_config)
+        except ConfigError as err:
+            raise ExperimentError(f"{exp.path}: field 'train_config': {err}") from None
+    for i, row in enumerate(exp.rows):
+        try:
+            if row.train is not None:
+                TrainConfig.load(exp.train_config, row.train)
+            name, opts = row_planner(row, row_checkpoint(row) if row.checkpoint is not None else None)
+            if exp.kind == "closed_loop" and name != "expert":
+                make_planner(name, opts)  # a trained row: its options, with the shipped weights
+        except (ConfigError, PlannerLoadError) as err:
+            raise ExperimentError(f"{exp.path}: field 'rows.{i}': {err}") from None
+
+
 def run_experiment(name: str, root: Path = RESULTS, tables: Path = TABLES_MD, log=print) -> dict:
     exp = load_experiment(name)
-    if exp.train_config:
-        from driveirl.train import TrainConfig
-
-        TrainConfig.load(exp.train_config)  # a bad base config fails before any work
+    check_rows(exp)
     rows = []
     for row in exp.rows:
         rec: dict = {"label": row.label}
@@ -284,9 +311,7 @@ def run_experiment(name: str, root: Path = RESULTS, tables: Path = TABLES_MD, lo
                             "test_proj_l2_m": info["dataset"].get("test_proj_l2_m"),
                             "test_proj_l2_yaw": info["dataset"].get("test_proj_l2_yaw")}
         elif row.checkpoint is not None:
-            from driveirl.model import default_checkpoint_path
-
-            ckpt = default_checkpoint_path() if row.checkpoint == "default" else Path(row.checkpoint)
+            ckpt = row_checkpoint(row)
             rec["checkpoint"] = str(ckpt)
         if exp.kind == "closed_loop":
             pname, opts = row_planner(row, ckpt)
@@ -441,6 +466,8 @@ def main(args) -> int:
     names = list_experiments() if args.names == ["all"] else args.names
     try:
         exps = [load_experiment(n) for n in names]  # every file is checked before any work
+        for e in exps:
+            check_rows(e)
     except ExperimentError as err:
         print(f"driveirl experiment: error: {err}", file=sys.stderr)
         return 2

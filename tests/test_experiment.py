@@ -46,6 +46,26 @@ def test_bad_experiment_files_give_one_line_errors(tmp_path, capsys, text, field
     assert not (tmp_path / "o").exists()  # nothing ran
 
 
+BASE = "name: x\ntrain_config: driveirl/configs/train_tiny.yaml\nsuite: tests/suites/tiny.yaml\n"
+
+
+@pytest.mark.parametrize("rows, needle", [
+    ("[{label: a, planner: {name: idm}}, {label: b, planner: {name: nosuch}}]", "field 'rows.1': unknown planner 'nosuch'"),
+    ("[{label: a, planner: {name: idm, options: {nosuch: 1}}}]", "field 'rows.0': planner 'idm': bad options"),
+    ("[{label: a, train: {batch_size: 0}}]", "field 'rows.0': driveirl/configs/train_tiny.yaml: field 'batch_size'"),
+    ("[{label: a, train: {}, options: {nosuch: 1}}]", "field 'rows.0': planner 'driveirl': bad options"),
+    ("[{label: a, checkpoint: no.pt}]", "field 'rows.0': planner 'driveirl': checkpoint not found: no.pt"),
+])
+def test_bad_rows_are_one_line_errors_before_any_work(tmp_path, capsys, rows, needle):
+    """A row's overrides and planner are checked before the rows before it are trained and run."""
+    p = tmp_path / "bad.yaml"
+    p.write_text(BASE + f"rows: {rows}\n")
+    assert driveirl_main(["experiment", str(p), "--out", str(tmp_path / "o"), "--tables", str(tmp_path / "t.md")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and needle in err and str(p) in err
+    assert not (tmp_path / "o").exists()
+
+
 def test_unknown_experiment_names_the_known_ones(capsys):
     assert driveirl_main(["experiment", "no_such_table"]) == 2
     assert "baselines" in capsys.readouterr().err
