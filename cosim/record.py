@@ -32,8 +32,9 @@ import time
 from pathlib import Path
 
 import numpy as np
-import yaml
+from pydantic import ValidationError
 
+from cosim.scenario import RecordConfig, format_validation_error, read_yaml
 from cosim.variation import resolve
 
 DEFAULT_OUT = Path("results/cache/demos/sumo_expert")
@@ -47,13 +48,15 @@ class RecordConfigError(ValueError):
 # ------------------------------------------------------------------------------ config
 
 def load_config(path: str | Path) -> dict:
+    """The record config as a dict, checked against ``RecordConfig`` (one-line errors)."""
     path = Path(path)
-    try:
-        cfg = yaml.safe_load(path.read_text())
-    except FileNotFoundError:
-        raise RecordConfigError(f"{path}: file not found") from None
-    if not isinstance(cfg, dict) or "families" not in cfg or "base" not in cfg:
+    cfg = read_yaml(path, RecordConfigError)
+    if not isinstance(cfg, dict):
         raise RecordConfigError(f"{path}: expected a mapping with 'base' and 'families'")
+    try:
+        RecordConfig.model_validate(cfg)
+    except ValidationError as err:
+        raise RecordConfigError(format_validation_error(path, err)) from None
     cfg.setdefault("seed", 0)
     cfg.setdefault("stride_s", 0.5)
     cfg.setdefault("bay_stop_s", [20.0, 60.0])

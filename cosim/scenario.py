@@ -6,7 +6,7 @@ message is one line naming the file, the field and what was expected.
 from __future__ import annotations
 
 from pathlib import Path
-from typing import Annotated, Literal, Union
+from typing import Annotated, Any, Literal, Union
 
 import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
@@ -346,6 +346,38 @@ class Suite(_Model):
 
 _DISCRIMINATOR_TAGS = {"time", "gap", "ttc", "position", "after", "cut_in", "spawn_vehicle", "brake", "stop",
                        "pull_out", "spawn_pedestrian", "switch_signal"}
+
+
+# ---- recording configs (cosim/record.py) ---------------------------------------------------------
+# The top level and the families are checked here; each run's merged scenario is validated as a
+# Scenario when the run is built. Values that may be distributions (cosim/variation.py) are Any.
+class RecordFamily(_Model):
+    name: str
+    runs: int = Field(1, ge=0, le=100_000)
+    density: Any = Field(None, description="multiplies every flow (default: the config's)")
+    duration_s: Any = None
+    ego: dict = {}
+    events: list = []
+    extra_flows: list[dict] = []
+    pedestrians_per_hour: Any = None
+
+
+class RecordConfig(_Model):
+    seed: int = Field(0, ge=0)
+    stride_s: float = Field(0.5, gt=0.0, description="[s] window stride of the index's counts")
+    workers: int = Field(2, ge=1, le=512)
+    out: str | None = None
+    density: Any = 1.0
+    bay_stop_s: tuple[float, float] = Field((20.0, 60.0), description="[s] uniform dwell range at the hotel bays")
+    base: dict
+    families: list[RecordFamily] = Field(min_length=1)
+
+    @model_validator(mode="after")
+    def _bay_range(self):
+        lo, hi = self.bay_stop_s
+        if not 0.0 <= lo <= hi:
+            raise ValueError(f"bay_stop_s: expected [lo, hi] with 0 <= lo <= hi, got [{lo}, {hi}]")
+        return self
 
 
 def format_validation_error(path: Path, err: ValidationError) -> str:

@@ -4,6 +4,7 @@ from __future__ import annotations
 import json
 
 import numpy as np
+import pytest
 
 from cosim.cli import main
 from cosim.record import load_config, record, run_specs
@@ -60,3 +61,22 @@ def test_bad_config_is_a_usage_error(tmp_path, capsys):
     bad.write_text("families: []\n")
     assert main(["record", str(bad)]) == 2
     assert "base" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("edit, needle", [
+    (("seed: ", "sede: "), "field 'sede': unknown key"),
+    (("stride_s: 0.5", "stride_s: -1"), "field 'stride_s': Input should be greater than 0"),
+    (("workers: 2", "workers: 0"), "field 'workers': Input should be greater than or equal to 1"),
+    (("density: 0.7", "density: 0.7\nbay_stop_s: [60, 20]"), "field 'bay_stop_s': expected [lo, hi] with 0 <= lo <= hi"),
+    (("runs: 1", "runs: -1"), "field 'families.0.runs'"),
+])
+def test_bad_record_fields_are_one_line_errors(tmp_path, capsys, edit, needle):
+    """The tiny config with one field broken: one line naming it, exit 2, nothing recorded."""
+    text = open(TINY).read()
+    assert edit[0] in text, edit
+    bad = tmp_path / "bad.yaml"
+    bad.write_text(text.replace(edit[0], edit[1], 1))
+    assert main(["record", str(bad), "--out", str(tmp_path / "out")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert needle in err and str(bad) in err and "\n" not in err
+    assert not (tmp_path / "out").exists()
