@@ -48,13 +48,16 @@ def _cmd_record(args) -> int:
 
 
 def _cmd_report(args) -> int:
-    from cosim.report import regenerate
+    from cosim.report import ReportInputError, regenerate
 
     run_dir = Path(args.run_dir)
     for name in ("metrics.json", "log.npz"):
         if not (run_dir / name).exists():
             raise UsageError(f"{run_dir}: no {name} (not a run folder written by cosim run)")
-    files = regenerate(run_dir, replay=not args.no_replay)
+    try:
+        files = regenerate(run_dir, replay=not args.no_replay)
+    except ReportInputError as err:
+        raise UsageError(str(err)) from None
     print(f"wrote {files['html']}")
     return 0
 

@@ -13,6 +13,7 @@ from __future__ import annotations
 import io
 import json
 import math
+import zipfile
 from functools import lru_cache
 from pathlib import Path
 
@@ -91,6 +92,10 @@ def write_report(out_dir: Path, record: dict, log: RunLog, expert: RunLog | None
     return paths
 
 
+class ReportInputError(ValueError):
+    """A run folder's metrics.json or log.npz is not what ``cosim run`` writes (one line)."""
+
+
 def regenerate(run_dir: Path, replay: bool = True) -> dict[str, Path]:
     """Re-render the report of a run folder from its metrics.json, log.npz and (when present)
     expert_log.npz, e.g. after the report code changed; returns :func:`write_report`'s paths."""
@@ -98,10 +103,19 @@ def regenerate(run_dir: Path, replay: bool = True) -> dict[str, Path]:
     for name in ("metrics.json", "log.npz"):
         if not (run_dir / name).is_file():
             raise FileNotFoundError(f"{run_dir / name} is missing: the report needs the run's metrics and log")
-    record = json.loads((run_dir / "metrics.json").read_text())
-    log = RunLog.load(run_dir / "log.npz")
     expert_path = run_dir / "expert_log.npz"
-    expert = RunLog.load(expert_path) if expert_path.is_file() else None
+    path = run_dir / "metrics.json"
+    try:
+        record = json.loads(path.read_text())
+        for key in ("scenario", "planner"):
+            if key not in record:
+                raise KeyError(f"no {key!r}")
+        path = run_dir / "log.npz"
+        log = RunLog.load(path)
+        path = expert_path
+        expert = RunLog.load(expert_path) if expert_path.is_file() else None
+    except (OSError, ValueError, KeyError, AttributeError, TypeError, zipfile.BadZipFile) as err:
+        raise ReportInputError(f"{path}: not what cosim run writes ({str(err).splitlines()[0]})") from None
     return write_report(run_dir, record, log, expert, replay=replay)
 
 

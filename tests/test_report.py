@@ -164,3 +164,20 @@ def test_lane_shapes():
     assert len(polys) == len(lines) == len(boxes) > 0
     polys, lines, boxes = R._lane_shapes("no_such_network")  # a synthetic log's network: no map
     assert polys == lines == () and boxes.shape == (0, 4)
+
+
+@pytest.mark.parametrize("metrics, log, bad", [
+    ('{"scenario": "s", "planner": "idm"}', b"not a zip", "log.npz"),
+    ('{"scenario": "s", "planner": "idm"}', b"PK\x03\x04truncated", "log.npz"),
+    ('{"planner": "idm"}', b"", "metrics.json"),
+    ("[1, 2", b"", "metrics.json"),
+])
+def test_report_of_a_broken_run_folder_is_one_line_exit_2(tmp_path, capsys, metrics, log, bad):
+    from cosim.cli import main
+
+    (tmp_path / "metrics.json").write_text(metrics)
+    (tmp_path / "log.npz").write_bytes(log)
+    assert main(["report", str(tmp_path), "--no-replay"]) == 2
+    err = capsys.readouterr().err.strip()
+    assert str(tmp_path / bad) in err and "not what cosim run writes" in err and "\n" not in err
+    assert not (tmp_path / "report.html").exists()
