@@ -297,9 +297,13 @@ def run_suite(path: str | Path, out: Path | None = None, workers: int | None = N
               backend: Literal["local", "ray"] = "local", address: str | None = None,
               resume: bool = False, previous: Path | None = None, progress: bool = True) -> dict:
     """Run (or resume) a suite and write its report; returns the summary."""
-    from cosim.suite_report import load_records, summarize, write_suite_report
+    from cosim.suite_report import SummaryError, load_records, load_summary, summarize, write_suite_report
 
     suite, files = load_suite(path)
+    try:  # before any run: a bad --compare file must not cost the suite its report
+        prev = load_summary(previous) if previous else None
+    except SummaryError as err:
+        raise SuiteError(f"--compare {err}") from None
     out = Path(out) if out else default_out(suite)
     results = out / RESULTS
     if results.exists() and not resume:
@@ -339,7 +343,6 @@ def run_suite(path: str | Path, out: Path | None = None, workers: int | None = N
         log.close()
     records = load_records(results)
     summary = summarize(records, resolved)
-    prev = json.loads(Path(previous).read_text()) if previous else None
     _worst_reports(out, records, suite)
     write_suite_report(out, records, summary, prev)
     return summary

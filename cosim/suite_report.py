@@ -353,6 +353,32 @@ def _collision_test(new: dict, old: dict) -> dict:
             "p_regression": p_reg, "p_improvement": p_imp}
 
 
+class SummaryError(ValueError):
+    """A previous summary.json to compare against that is not one (one line)."""
+
+
+COMPARED = ("takeovers", "autonomous_km", "collisions", "ok_runs")  # what compare() reads per group
+
+
+def load_summary(path: Path) -> dict:
+    """A previous suite's summary.json, checked to hold what :func:`compare` reads: a mapping
+    'planners' (planner -> group) and 'families' (planner -> family -> group), numbers per group."""
+    try:
+        d = json.loads(Path(path).read_text())
+    except (OSError, ValueError) as err:
+        raise SummaryError(f"{path}: not a readable summary.json ({str(err).splitlines()[0]})") from None
+    planners = d.get("planners") if isinstance(d, dict) else None
+    families = d.get("families", {}) if isinstance(d, dict) else None
+    if not isinstance(planners, dict) or not isinstance(families, dict) \
+            or not all(isinstance(f, dict) for f in families.values()):
+        raise SummaryError(f"{path}: not a suite's summary.json (expected mappings 'planners' and 'families')")
+    for g in [*planners.values(), *(g for f in families.values() for g in f.values())]:
+        if not isinstance(g, dict) or any(isinstance(g.get(k), bool) or not isinstance(g.get(k, 0), (int, float, type(None)))
+                                          for k in COMPARED):
+            raise SummaryError(f"{path}: not a suite's summary.json (a group without numbers {', '.join(COMPARED)})")
+    return d
+
+
 def compare(summary: dict, previous: dict) -> list[dict]:
     """Per planner and planner x family present in both summaries, whether the takeover rate
     (exact conditional Poisson test) and the collision rate (Fisher's exact test) rose or fell
@@ -635,7 +661,7 @@ def report_suite_dir(suite_dir: Path, previous: Path | None = None, suite: dict 
 
         suite = yaml.safe_load((suite_dir / "suite.yaml").read_text())
     records = load_records(suite_dir / "results.jsonl")
-    prev = json.loads(Path(previous).read_text()) if previous else None
+    prev = load_summary(previous) if previous else None
     return write_suite_report(suite_dir, records, summarize(records, suite), prev)
 
 

@@ -61,6 +61,18 @@ def test_killed_then_resumed_on_one_worker_gives_the_same_summary(uninterrupted,
     assert _summary(out) == _summary(uninterrupted)
 
 
+def test_a_bad_compare_file_fails_before_any_run(tmp_path, capsys):
+    """--compare is read first: a missing or broken file must not cost a finished suite its report."""
+    bad = tmp_path / "prev.json"
+    bad.write_text('{"planners": 3}')
+    for prev in (bad, tmp_path / "missing.json"):
+        out = tmp_path / f"out_{prev.stem}"
+        assert main(["suite", TINY, "--out", str(out), "--compare", str(prev)]) == 2
+        err = capsys.readouterr().err.strip()
+        assert f"--compare {prev}" in err and "\n" not in err
+        assert not (out / "results.jsonl").exists()
+
+
 def test_the_ray_backend_gives_the_same_summary(uninterrupted, tmp_path):
     pytest.importorskip("ray")
     out = tmp_path / "ray"

@@ -300,3 +300,21 @@ def test_empty_suite(tmp_path):
     paths = S.write_suite_report(tmp_path, [], s, previous=s)
     assert json.loads(paths["summary"].read_text())["comparison"]["entries"] == []
     assert "No finished runs." in paths["markdown"].read_text()
+
+
+@pytest.mark.parametrize("text, needle", [
+    ("[1", "not a readable summary.json"),
+    ('{"planners": 3}', "expected mappings 'planners' and 'families'"),
+    ('{"planners": {"p": {"takeovers": "many"}}}', "a group without numbers"),
+    ('{"planners": {}, "families": {"p": {"f": [1]}}}', "a group without numbers"),
+])
+def test_a_previous_summary_is_checked_before_use(tmp_path, text, needle):
+    good = tmp_path / "good.json"
+    good.write_text(json.dumps(_summary(5, 100.0)))
+    assert S.load_summary(good) == _summary(5, 100.0)
+    bad = tmp_path / "bad.json"
+    bad.write_text(text)
+    with pytest.raises(S.SummaryError, match=needle):
+        S.load_summary(bad)
+    with pytest.raises(S.SummaryError, match="not a readable"):
+        S.load_summary(tmp_path / "missing.json")
