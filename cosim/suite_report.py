@@ -21,6 +21,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import sys
 import warnings
 from pathlib import Path
 
@@ -670,7 +671,12 @@ def main(argv: list[str] | None = None) -> int:
     ap.add_argument("suite_dir", type=Path)
     ap.add_argument("--previous", type=Path, help="an earlier summary.json to compare against")
     a = ap.parse_args(argv)
-    for kind, path in report_suite_dir(a.suite_dir, a.previous).items():
+    try:
+        paths = report_suite_dir(a.suite_dir, a.previous)
+    except SummaryError as err:
+        print(f"{ap.prog}: error: --previous {err}", file=sys.stderr)
+        return 2
+    for kind, path in paths.items():
         print(f"{kind}: {path}")
     return 0
 
