@@ -373,9 +373,9 @@ def load_summary(path: Path) -> dict:
     if not isinstance(planners, dict) or not isinstance(families, dict) \
             or not all(isinstance(f, dict) for f in families.values()):
         raise SummaryError(f"{path}: not a suite's summary.json (expected mappings 'planners' and 'families')")
+    number = lambda x: x is None or (isinstance(x, (int, float)) and not isinstance(x, bool))  # noqa: E731
     for g in [*planners.values(), *(g for f in families.values() for g in f.values())]:
-        if not isinstance(g, dict) or any(isinstance(g.get(k), bool) or not isinstance(g.get(k, 0), (int, float, type(None)))
-                                          for k in COMPARED):
+        if not isinstance(g, dict) or not all(number(g.get(k)) for k in COMPARED):
             raise SummaryError(f"{path}: not a suite's summary.json (a group without numbers {', '.join(COMPARED)})")
     return d
 

@@ -12,9 +12,9 @@ measured across the route at the crossing point, either within ``near_m`` of the
 width or heading toward the route within ``approach_m``. A proposal *yields* when its modified
 (follow 1 s, then brake) trajectory keeps the ego's front corners and front bumper out of every
 blocked polygon while it moves or creeps; a crosswalk the ego's front is already
-``committed_m`` deep in at t = 0 is cleared, not yielded to. Standing pedestrians are left to the filter's box checks
-(one waiting on a median island is not in the way). Pure numpy over proposals x time x polygon
-edges.
+``committed_m`` deep in at t = 0 is cleared, not yielded to. Standing pedestrians are left to
+the filter's box checks (one waiting on a median island is not in the way). Pure numpy over
+proposals x time x polygon edges.
 """
 from __future__ import annotations
 
