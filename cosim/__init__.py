@@ -1,0 +1,15 @@
+"""The co-simulation harness: SUMO traffic around a planner-driven ego, the safety driver, the
+metrics and the reports. The only package that imports SUMO (libsumo, traci, sumolib).
+
+- ``cli``, ``run``, ``suite``, ``record``, ``calibration``: the ``cosim`` commands (one run, a
+  stress suite, recording demonstrations, fitting the expert's car-following parameters);
+- ``scenarios``: the scenario / suite / record file schema, randomized variants, scripted events;
+- ``closed_loop``: one closed-loop run step by step: the runner, the ego's vehicle model and
+  tracker, the takeover monitor, drivable-area checks;
+- ``sumo``: SUMO itself: the simulation backend, frame conversion, network reading, the shipped
+  networks;
+- ``metrics``: the paper's and nuPlan's metrics as pure functions of a run log;
+- ``reports``: the per-run and suite reports (Markdown and self-contained HTML).
+
+Imports: anything in ``driveirl`` (through its ``api``, ``registry`` and the run log).
+"""

@@ -25,7 +25,7 @@ a few EIDM attributes within bounds, on the training pairs (or a deterministic s
 a short bounded Nelder-Mead polish from the best point; the result is then evaluated on all
 training pairs and on the held-out pairs, never searched.
 
-Split: the project's shared 3:1:1 split by pair id (:func:`driveirl.data.split.split_of`, split
+Split: the project's shared 3:1:1 split by pair id (:func:`driveirl.learning.data.split.split_of`, split
 seed 0), the one DriveIRL trains, validates and is tested on (``driveirl eval-cf --split
 irl-*``): the search sees only the ``train`` pairs (56 of the 100), and the fit is reported on
 ``val`` (22) and ``test`` (22). So the expert that records the SUMO demonstrations was never
@@ -50,8 +50,8 @@ from xml.sax.saxutils import quoteattr
 import numpy as np
 
 from driveirl.argtypes import int_at_least
-from driveirl.data.ngsim import Pair, load_pairs
-from driveirl.data.split import split_of
+from driveirl.learning.data.ngsim import Pair, load_pairs
+from driveirl.learning.data.split import split_of
 
 STEP_S = 0.1  # [s] SUMO step = the data's sample step
 ROAD_SPEED_MPS = 65 * 0.44704  # [m/s] lane speed of the calibration roads (65 mph freeway)
@@ -145,7 +145,7 @@ def build_network(n_roads: int, length_m: int, folder: Path | None = None) -> Pa
     key = (n_roads, length_m)
     if folder is None and key in _NET_CACHE and _NET_CACHE[key].exists():
         return _NET_CACHE[key]
-    from cosim.networks import netconvert_binary
+    from cosim.sumo.networks import netconvert_binary
 
     folder = Path(folder) if folder is not None else Path(tempfile.mkdtemp(prefix="cosim_calib_net_"))
     folder.mkdir(parents=True, exist_ok=True)
@@ -429,7 +429,7 @@ def calibrate(pairs: list[Pair], bounds: dict[str, tuple[float, float]] | None =
                    "best_objective_m": round(best_f, 4)},
         "pairs": {"search": [p.pair_id for p in search], "train": [p.pair_id for p in train],
                   "val": [p.pair_id for p in parts["val"]], "test": [p.pair_id for p in parts["test"]]},
-        "split": {"seed": split_seed, "method": "driveirl.data.split.split_of (3:1:1 by sha256 of "
+        "split": {"seed": split_seed, "method": "driveirl.learning.data.split.split_of (3:1:1 by sha256 of "
                   "'seed:pair_id'), shared with driveirl train and eval-cf --split irl-*",
                   "fit": "train", "held_out": ["val", "test"]},
         "optimizer": {"method": "scipy.optimize.differential_evolution", "seed": seed, "budget": budget,
@@ -481,7 +481,7 @@ def add_calibrate_parser(subparsers) -> argparse.ArgumentParser:
                     "3:1:1 split (split_of == 'train'), reported on them and on the held-out val and test "
                     "pairs; writes cosim/expert_params.json.")
     p.add_argument("--pairs", default=None,
-                   help="vendored folder (default driveirl/data/ngsim_i80), a pairs.npz, or the shared format folder")
+                   help="vendored folder (default driveirl/learning/data/ngsim_i80), a pairs.npz, or the shared format folder")
     p.add_argument("--budget", type=int_at_least(1), default=1500, help="objective evaluations of the search (default 1500)")
     p.add_argument("--search-pairs", type=int_at_least(0), default=0,
                    help="training pairs used in the search (deterministic subsample; default 0 = all)")

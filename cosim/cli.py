@@ -15,7 +15,7 @@ class UsageError(Exception):
 
 def _cmd_run(args) -> int:
     from cosim.run import default_out_dir, run_scenario, summary_table
-    from cosim.scenario import load_scenario
+    from cosim.scenarios.schema import load_scenario
 
     overrides = {}
     if args.seed is not None:
@@ -48,7 +48,7 @@ def _cmd_record(args) -> int:
 
 
 def _cmd_report(args) -> int:
-    from cosim.report import ReportInputError, regenerate
+    from cosim.reports.run_report import ReportInputError, regenerate
 
     run_dir = Path(args.run_dir)
     for name in ("metrics.json", "log.npz"):
@@ -104,7 +104,7 @@ def _num(v) -> str:
 
 
 def _cmd_networks(args) -> int:
-    from cosim.networks import build_all
+    from cosim.sumo.networks import build_all
 
     for path in build_all():
         print(f"built {path}")
@@ -160,7 +160,7 @@ def build_parser() -> argparse.ArgumentParser:
 
 
 def main(argv: list[str] | None = None) -> int:
-    from cosim.scenario import ScenarioError
+    from cosim.scenarios.schema import ScenarioError
     from cosim.sumo.backend import SimulatorStartError
     from cosim.sumo.mapping import RouteError
     from cosim.record import RecordConfigError

@@ -78,7 +78,7 @@ from typing import NamedTuple
 import numpy as np
 from scipy.signal import savgol_filter
 
-from driveirl.ahead import clipped_x_range
+from driveirl.planning.ahead import clipped_x_range
 from driveirl.runlog import MODE_PLANNER, RunLog
 from driveirl.geometry import (box_corners, boxes_overlap, interpolate_polyline, project_to_polyline,
                                projected_contact, wrap_angle)
@@ -235,7 +235,7 @@ def lead_gap(log: RunLog, kinds: tuple[int, ...] | None = None) -> np.ndarray:
     ego centre (ego-frame x > 0) and whose box overlaps the ego's lateral corridor
     |y| < w_ego / 2 (for an agent aligned with the ego: |y| < (w_ego + w_agent) / 2).
     Gap = the smallest ego-frame x of the part of the agent's box inside the corridor (the
-    exact clip of :func:`driveirl.ahead.clipped_x_range`, as the safety filter measures it)
+    exact clip of :func:`driveirl.planning.ahead.clipped_x_range`, as the safety filter measures it)
     - l_ego / 2, floored at 0 (overlap). A corner outside the corridor does not count: a car
     angled across the lane edge is as near as its part in the ego's way. inf when no candidate.
     """

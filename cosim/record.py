@@ -6,14 +6,14 @@ parameters, and saves every run's ``RunLog`` under the dataset folder (default
 ``results/cache/demos/sumo_expert/``):
 
     logs/<run_id>.npz      the RunLog of one run (run_id = scenario_id = the split key)
-    map_<network>.npz      the network's MapContext (driveirl.data.mapio), so that training
+    map_<network>.npz      the network's MapContext (driveirl.learning.data.mapio), so that training
                            rebuilds scenes without SUMO
     index.json             runs (id, family, seed, density, route, events, steps, end reason,
                            window count, tag counts, log sha256), totals, config
 
 Configs live in ``scenarios/record/`` (``record_default.yaml``, ``record_tiny.yaml``). A config
 holds the base scenario (traffic mix, network, durations) and a list of families whose values
-may be distributions (cosim/variation.py); run i of a family draws its variation from ``numpy.random.default_rng([config seed, family index, i])``,
+may be distributions (cosim/scenarios/variation.py); run i of a family draws its variation from ``numpy.random.default_rng([config seed, family index, i])``,
 so the output is deterministic per seed and independent of the number of workers. Runs are
 spread over ``--workers`` spawn processes (libsumo: one SUMO per process). A run whose log and
 spec hash already exist is reused (resumable).
@@ -34,8 +34,8 @@ from pathlib import Path
 import numpy as np
 from pydantic import ValidationError
 
-from cosim.scenario import RecordConfig, format_validation_error, read_yaml
-from cosim.variation import resolve
+from cosim.scenarios.schema import RecordConfig, format_validation_error, read_yaml
+from cosim.scenarios.variation import resolve
 
 DEFAULT_OUT = Path("results/cache/demos/sumo_expert")
 RECORD_FORMAT = 1
@@ -65,7 +65,7 @@ def load_config(path: str | Path) -> dict:
 
 def run_specs(cfg: dict) -> list[dict]:
     """Every run of the config: id, family, scenario dict (validated later), meta."""
-    from cosim.networks import network_files
+    from cosim.sumo.networks import network_files
 
     specs = []
     base = cfg["base"]
@@ -106,7 +106,7 @@ def run_specs(cfg: dict) -> list[dict]:
 
 
 def spec_hash(spec: dict) -> str:
-    from cosim.runner import LOG_VERSION
+    from cosim.closed_loop.runner import LOG_VERSION
 
     d = dict(spec, _log_version=LOG_VERSION)
     return hashlib.sha256(json.dumps(d, sort_keys=True).encode()).hexdigest()[:16]
@@ -121,11 +121,11 @@ def _intersections(meta: dict) -> list[str]:
 def record_one(args) -> dict:
     """Worker: run one spec (or reuse its log), return its index entry."""
     spec, out_dir, stride_s = args
-    from cosim import runner
-    from cosim.networks import network_files
-    from cosim.scenario import parse_scenario
+    from cosim.closed_loop import runner
+    from cosim.sumo.networks import network_files
+    from cosim.scenarios.schema import parse_scenario
     from cosim.sumo.mapping import load_net_map
-    from driveirl.data.demos import tag_counts, window_starts, window_tags
+    from driveirl.learning.data.demos import tag_counts, window_starts, window_tags
     from driveirl.runlog import RunLog
 
     out_dir = Path(out_dir)
@@ -179,10 +179,10 @@ def record(config_path: str | Path, out: str | Path | None = None, workers: int 
     out_dir = Path(out) if out else Path(cfg.get("out", DEFAULT_OUT))
     workers = int(workers or cfg.get("workers", 2))
     specs = run_specs(cfg)
-    from cosim.networks import network_files
-    from cosim.scenario import parse_scenario
+    from cosim.sumo.networks import network_files
+    from cosim.scenarios.schema import parse_scenario
     from cosim.sumo.mapping import build_route, load_net_map, route_edges
-    from driveirl.data.mapio import save_map
+    from driveirl.learning.data.mapio import save_map
 
     # validate every scenario and its lane chain up front (one-line errors, before any run)
     for s in specs:
@@ -212,7 +212,7 @@ def record(config_path: str | Path, out: str | Path | None = None, workers: int 
                 _bar(i + 1, len(jobs), t0, progress)
     if progress:
         print()
-    from driveirl.data.demos import TAGS
+    from driveirl.learning.data.demos import TAGS
 
     tot = {t: sum(e["tags"][t] for e in entries) for t in TAGS}
     index = {

@@ -4,7 +4,7 @@ Writes into the run folder:
   metrics.json   the paper's metrics and the resolved scenario and versions (deterministic)
   timing.json    planner wall times and run wall time (not deterministic, kept apart)
   log.npz        the per-step RunLog (ego, plan, nearby agents); expert_log.npz beside it
-  report.md, report.html, timeseries.png, topdown.png, replay.gif   the per-run report (cosim/report.py)
+  report.md, report.html, timeseries.png, topdown.png, replay.gif   the per-run report (cosim/reports/run_report.py)
 """
 from __future__ import annotations
 
@@ -16,11 +16,11 @@ from pathlib import Path
 
 import numpy as np
 
-from cosim.document import fmt
+from cosim.reports.document import fmt
 from cosim.metrics import compute_metrics
-from cosim.report import write_report
-from cosim.runner import EXPERT, RunOutput, expert_reference, simulate
-from cosim.scenario import Scenario
+from cosim.reports.run_report import write_report
+from cosim.closed_loop.runner import EXPERT, RunOutput, expert_reference, simulate
+from cosim.scenarios.schema import Scenario
 
 SUMMARY_KEYS = ("safety", "comfort", "progress", "l2_yaw_m", "collision", "tailgate", "min_ttc_s",
                 "nuplan_score", "distance_m", "autonomous_distance_m", "takeover_count")

@@ -16,7 +16,7 @@ suite_seed=seed)``, so the runs are fixed by the suite file alone. Every run is 
 3. each finished record is appended to ``results.jsonl`` as one line written with a single
    ``write`` and fsync'd, so a killed suite keeps every finished run; ``--resume`` skips the
    run ids already there;
-4. the summary and the takeover-rate report (cosim/suite_report.py) are written from the
+4. the summary and the takeover-rate report (cosim/reports/suite_report.py) are written from the
    records: summary.json depends only on the set of records, so 1 or N workers, the local processes or
    the Ray backend, and an interrupted-then-resumed suite all give the same summary.
 
@@ -39,7 +39,7 @@ from typing import Callable, Iterable, Literal
 import yaml
 from pydantic import ValidationError
 
-from cosim.scenario import ScenarioError, Suite, deep_merge, format_validation_error, load_scenario, read_yaml
+from cosim.scenarios.schema import ScenarioError, Suite, deep_merge, format_validation_error, load_scenario, read_yaml
 from driveirl.registry import PlannerLoadError, make_planner
 
 RESULTS = "results.jsonl"
@@ -124,7 +124,7 @@ def run_task(task: dict) -> dict:
         base.update(planner=task["planner"], run_dir=task["run_dir"])
     try:
         from cosim.run import run_scenario
-        from cosim.runner import expert_reference
+        from cosim.closed_loop.runner import expert_reference
 
         sc = load_scenario(task["scenario"], task["overrides"], variant=task["variant"], suite_seed=task["suite_seed"])
         cache = Path(task["suite_dir"]) / "cache" / "expert"
@@ -176,7 +176,7 @@ class ResultLog:
 
 # ---- backends ----------------------------------------------------------------------------------
 def _worker_main(conn) -> None:
-    import driveirl.planner  # noqa: F401  (torch and friends load once per worker, not per run)
+    import driveirl.planning.planner  # noqa: F401  (torch and friends load once per worker, not per run)
 
     while True:
         task = conn.recv()
@@ -297,7 +297,7 @@ def run_suite(path: str | Path, out: Path | None = None, workers: int | None = N
               backend: Literal["local", "ray"] = "local", address: str | None = None,
               resume: bool = False, previous: Path | None = None, progress: bool = True) -> dict:
     """Run (or resume) a suite and write its report; returns the summary."""
-    from cosim.suite_report import SummaryError, load_records, load_summary, summarize, write_suite_report
+    from cosim.reports.suite_report import SummaryError, load_records, load_summary, summarize, write_suite_report
 
     suite, files = load_suite(path)
     try:  # before any run: a bad --compare file must not cost the suite its report
@@ -350,7 +350,7 @@ def run_suite(path: str | Path, out: Path | None = None, workers: int | None = N
 
 def _worst_reports(out: Path, records: list[dict], suite: Suite) -> None:
     """Full per-run reports (with replay) for each planner's worst runs, drawn from their logs."""
-    from cosim.report import regenerate
+    from cosim.reports.run_report import regenerate
 
     if not suite.keep_logs or suite.worst_reports == 0:
         return

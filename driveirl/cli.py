@@ -19,16 +19,16 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--seed", type=int, default=0, help="scene seed (default 0)")
     b.add_argument("--no-safety-filter", action="store_true", help="skip the safety filter")
     t = sub.add_parser("train", help="max-entropy IRL training of the scoring network")
-    t.add_argument("config", help="training config YAML, e.g. driveirl/configs/train_default.yaml")
+    t.add_argument("config", help="training config YAML, e.g. driveirl/learning/configs/train_default.yaml")
     t.add_argument("--out", help="checkpoint path (default: the config's out)")
     t.add_argument("--epochs", type=int_at_least(0), help="override the number of epochs")
     t.add_argument("--workers", type=int_at_least(1), help="feature-cache worker processes (default: the config's)")
     t.add_argument("--cache-dir", dest="cache_dir", help="feature cache folder (default: the config's)")
     t.add_argument("--threads", type=int_at_least(1), help="torch threads for training (default: the config's)")
-    from driveirl.carfollow import add_eval_cf_parser
+    from driveirl.evaluation.carfollow import add_eval_cf_parser
 
     add_eval_cf_parser(sub)
-    from driveirl.experiment import add_parser as add_experiment_parser
+    from driveirl.evaluation.experiment import add_parser as add_experiment_parser
 
     add_experiment_parser(sub)
     return ap
@@ -37,11 +37,11 @@ def build_parser() -> argparse.ArgumentParser:
 def main(argv: list[str] | None = None) -> int:
     args = build_parser().parse_args(argv)
     if args.command == "bench":
-        from driveirl.bench import main as bench_main
+        from driveirl.evaluation.bench import main as bench_main
 
         return bench_main(args)
     if args.command == "train":
-        from driveirl.train import main as train_main
+        from driveirl.learning.train import main as train_main
 
         return train_main(args)
     if args.command in ("eval-cf", "experiment"):

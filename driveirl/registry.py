@@ -23,20 +23,20 @@ def make_planner(name: str, options: dict | None = None) -> Planner:
     options = dict(options or {})
     try:
         if name == "idm":
-            from driveirl.baselines import IDMPlanner
+            from driveirl.baselines.idm import IDMPlanner
             planner = IDMPlanner(**options)
         elif name == "idm_ngsim":
-            from driveirl.baselines import IDMPlanner
+            from driveirl.baselines.idm import IDMPlanner
             planner = IDMPlanner(**{**IDM_NGSIM, **options})
             planner.name = "idm_ngsim"
         elif name == "constant_speed":
-            from driveirl.baselines import ConstantSpeedPlanner
+            from driveirl.baselines.idm import ConstantSpeedPlanner
             planner = ConstantSpeedPlanner(**options)
         elif name == "driveirl":
-            from driveirl.planner import DriveIRLPlanner
+            from driveirl.planning.planner import DriveIRLPlanner
             planner = DriveIRLPlanner(**options)
         elif name == "expert_projection":
-            from driveirl.oracle import ExpertProjectionPlanner
+            from driveirl.evaluation.oracle import ExpertProjectionPlanner
             planner = ExpertProjectionPlanner(**options)
         elif ":" in name:
             mod_name, _, cls_name = name.partition(":")

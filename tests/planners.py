@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from driveirl.api import PlannerInput, PlanResult
-from driveirl.baselines import ConstantSpeedPlanner
+from driveirl.baselines.idm import ConstantSpeedPlanner
 
 
 class BrakeAt(ConstantSpeedPlanner):

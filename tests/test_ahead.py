@@ -1,8 +1,8 @@
 import numpy as np
 import pytest
 
-from driveirl.ahead import track_ahead
-from driveirl.proposals import PredictedAgents
+from driveirl.planning.ahead import track_ahead
+from driveirl.planning.proposals import PredictedAgents
 
 EGO_L, EGO_W = 4.8, 1.9
 

@@ -7,7 +7,7 @@ import numpy as np
 import pytest
 
 from driveirl.api import Agents, EgoState, MapContext, PlannerInput, Route
-from driveirl.baselines import ConstantSpeedPlanner, IDMPlanner, speed_envelope
+from driveirl.baselines.idm import ConstantSpeedPlanner, IDMPlanner, speed_envelope
 
 
 def _route(limit_of_s) -> Route:

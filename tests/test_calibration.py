@@ -9,8 +9,8 @@ import pytest
 
 from cosim.calibration import (DEFAULT_BOUNDS, EXPERT_PARAMS_PATH, Objective, calibrate, parse_param_bounds,
                                road_length_m, simulate_pairs, split_parts, start_value, subsample)
-from driveirl.data.ngsim import COLUMNS, load_pairs, select_split
-from driveirl.data.split import split_of
+from driveirl.learning.data.ngsim import COLUMNS, load_pairs, select_split
+from driveirl.learning.data.split import split_of
 
 
 def _short(p, n):

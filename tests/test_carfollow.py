@@ -9,10 +9,10 @@ import math
 import numpy as np
 import pytest
 
-from driveirl.baselines import IDMParams
-from driveirl.carfollow import (SPEED_LIMIT_MPS, add_eval_cf_parser, evaluate, replay_idm_batch, replay_pair,
+from driveirl.baselines.idm import IDMParams
+from driveirl.evaluation.carfollow import (SPEED_LIMIT_MPS, add_eval_cf_parser, evaluate, replay_idm_batch, replay_pair,
                                 scene)
-from driveirl.data.ngsim import COLUMNS, Pair, load_pairs
+from driveirl.learning.data.ngsim import COLUMNS, Pair, load_pairs
 from driveirl.registry import make_planner
 from tests.test_ngsim import write_shared_format
 

@@ -8,8 +8,8 @@ import pytest
 
 from cosim.metrics import compute_metrics
 from cosim.run import run_scenario
-from cosim.runner import simulate
-from cosim.scenario import load_scenario, parse_scenario
+from cosim.closed_loop.runner import simulate
+from cosim.scenarios.schema import load_scenario, parse_scenario
 
 STRAIGHT = dict(
     name="straight_test", network="straight", duration_s=14.0, step_s=0.1, seed=5, warmup_s=30.0,
@@ -150,7 +150,7 @@ def test_a_takeover_off_every_lane_puts_the_expert_back_on_the_route():
 def test_expert_references_run_in_their_own_folders(tmp_path):
     """A suite's workers compute expert references side by side: each scenario variant needs
     its own demand file (a shared folder let one run load the demand another had written)."""
-    from cosim.runner import expert_cache_key, expert_reference
+    from cosim.closed_loop.runner import expert_cache_key, expert_reference
 
     scs = [load_scenario("scenarios/cut_in.yaml", {"duration_s": 1.0}),
            load_scenario("scenarios/hard_brake.yaml", {"duration_s": 1.0})]

@@ -4,9 +4,9 @@ import numpy as np
 import pytest
 
 from driveirl.api import AgentKind, Agents, EgoState, Lane, MapContext, PlannerInput, Route
-from driveirl.crosswalk import blocked_crosswalks, enters_blocked, points_in_polygon
+from driveirl.planning.crosswalk import blocked_crosswalks, enters_blocked, points_in_polygon
 from driveirl.geometry import arc_length, resample
-from driveirl.planner import DriveIRLPlanner
+from driveirl.planning.planner import DriveIRLPlanner
 
 CW = np.array([[80.0, -8.0], [84.0, -8.0], [84.0, 8.0], [80.0, 8.0]])
 

@@ -10,9 +10,9 @@ import numpy as np
 import pytest
 
 from driveirl.api import Lane, MapContext
-from driveirl.data.demos import (Demonstration, compute_tags, ngsim_demonstrations, ngsim_log,
+from driveirl.learning.data.demos import (Demonstration, compute_tags, ngsim_demonstrations, ngsim_log,
                                  ngsim_map, scene_at, window_starts, window_tags, windows)
-from driveirl.data.mapio import load_map, save_map
+from driveirl.learning.data.mapio import load_map, save_map
 from driveirl.runlog import MODE_EXPERT, MODE_PLANNER
 
 
@@ -179,7 +179,7 @@ def test_scene_at_round_trip():
     np.testing.assert_allclose(sg.stop_xy, [log.route_xy[0, 0] + 400.0, 0.0], atol=1e-9)
     # with the route's heading, as the harness gives it: a red line is an obstacle in training too
     assert sg.yaw == pytest.approx(0.0)
-    from driveirl.prediction import with_stop_lines
+    from driveirl.planning.prediction import with_stop_lines
 
     assert len(with_stop_lines(inp.agents, inp.map, inp.ego).ids) == len(inp.agents.ids) + 1
     np.testing.assert_array_equal(inp.route.centerline, log.route_xy)
@@ -189,7 +189,7 @@ def test_scene_at_round_trip():
 
 
 def test_ngsim_demonstrations():
-    from driveirl.data.ngsim import load_pairs
+    from driveirl.learning.data.ngsim import load_pairs
 
     pair = load_pairs()[0]
     demos = ngsim_demonstrations([pair], stride_s=5.0)
@@ -226,7 +226,7 @@ def test_mapio_round_trip(tmp_path):
 
 
 def test_data_modules_never_import_sumo_or_cosim():
-    code = ("import sys, driveirl.data.demos, driveirl.data.mapio, driveirl.train\n"
+    code = ("import sys, driveirl.learning.data.demos, driveirl.learning.data.mapio, driveirl.learning.train\n"
             "bad = [m for m in sys.modules if m.split('.')[0] in ('libsumo', 'traci', 'sumolib', 'cosim')]\n"
             "assert not bad, bad\n")
     subprocess.run([sys.executable, "-c", code], check=True)

@@ -6,7 +6,7 @@ import math
 import numpy as np
 import pytest
 
-from cosim.ego import VehicleLimits, step, track
+from cosim.closed_loop.ego import VehicleLimits, step, track
 from driveirl.api import EgoState, Trajectory
 
 

@@ -6,8 +6,8 @@ import numpy as np
 import pytest
 
 from cosim.metrics import route_arc_length
-from cosim.runner import simulate
-from cosim.scenario import parse_scenario
+from cosim.closed_loop.runner import simulate
+from cosim.scenarios.schema import parse_scenario
 from driveirl.api import AgentKind
 
 DT = 0.1

@@ -8,7 +8,7 @@ from pathlib import Path
 import pytest
 
 from driveirl.cli import main as driveirl_main
-from driveirl.experiment import (ExperimentError, list_experiments, load_experiment, render_table,
+from driveirl.evaluation.experiment import (ExperimentError, list_experiments, load_experiment, render_table,
                                  run_experiment)
 
 TINY = "tests/experiments/tiny.yaml"
@@ -46,13 +46,13 @@ def test_bad_experiment_files_give_one_line_errors(tmp_path, capsys, text, field
     assert not (tmp_path / "o").exists()  # nothing ran
 
 
-BASE = "name: x\ntrain_config: driveirl/configs/train_tiny.yaml\nsuite: tests/suites/tiny.yaml\n"
+BASE = "name: x\ntrain_config: driveirl/learning/configs/train_tiny.yaml\nsuite: tests/suites/tiny.yaml\n"
 
 
 @pytest.mark.parametrize("rows, needle", [
     ("[{label: a, planner: {name: idm}}, {label: b, planner: {name: nosuch}}]", "field 'rows.1': unknown planner 'nosuch'"),
     ("[{label: a, planner: {name: idm, options: {nosuch: 1}}}]", "field 'rows.0': planner 'idm': bad options"),
-    ("[{label: a, train: {batch_size: 0}}]", "field 'rows.0': driveirl/configs/train_tiny.yaml: field 'batch_size'"),
+    ("[{label: a, train: {batch_size: 0}}]", "field 'rows.0': driveirl/learning/configs/train_tiny.yaml: field 'batch_size'"),
     ("[{label: a, train: {}, options: {nosuch: 1}}]", "field 'rows.0': planner 'driveirl': bad options"),
     ("[{label: a, checkpoint: no.pt}]", "field 'rows.0': planner 'driveirl': checkpoint not found: no.pt"),
 ])
@@ -111,7 +111,7 @@ def test_per_tag_and_trajectory_set_tables_from_the_test_split(tmp_path):
     root = tmp_path / "exp"
     for kind in ("per_tag", "trajectory_set"):
         p = tmp_path / f"{kind}.yaml"
-        p.write_text(f"name: t_{kind}\nkind: {kind}\ntitle: {kind}\ntrain_config: driveirl/configs/train_tiny.yaml\n"
+        p.write_text(f"name: t_{kind}\nkind: {kind}\ntitle: {kind}\ntrain_config: driveirl/learning/configs/train_tiny.yaml\n"
                      "rows: [{label: Tiny, train: {epochs: 1}}]\n")
         t = run_experiment(str(p), root, tmp_path / "tables.md", log=lambda *a: None)
         test = t["rows"][0]["train"]["test"]

@@ -1,4 +1,4 @@
-"""Hand-computed cases for the six DriveIRL features (driveirl/features.py)."""
+"""Hand-computed cases for the six DriveIRL features (driveirl/planning/features.py)."""
 import math
 
 import numpy as np
@@ -6,10 +6,10 @@ import pytest
 import torch
 
 from driveirl.api import Agents, EgoState, MapContext, PlannerInput, Route
-from driveirl.features import (FEATURE_NAMES, FeatureConfig, _box_separation, collate_features,
+from driveirl.planning.features import (FEATURE_NAMES, FeatureConfig, _box_separation, collate_features,
                                compute_features)
 from driveirl.geometry import box_corners, boxes_overlap, wrap_angle
-from driveirl.proposals import PredictedAgents, ProposalSet
+from driveirl.planning.proposals import PredictedAgents, ProposalSet
 
 EGO_L, EGO_W = 4.8, 1.9
 

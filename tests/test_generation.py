@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from driveirl.api import EgoState, Route
-from driveirl.generation import (
+from driveirl.planning.generation import (
     ProposalConfig,
     build_paths,
     generate,

@@ -1,14 +1,14 @@
-"""The scoring network (driveirl/model.py): size, ablation variants, determinism, checkpoints."""
+"""The scoring network (driveirl/planning/model.py): size, ablation variants, determinism, checkpoints."""
 import numpy as np
 import pytest
 import torch
 
 from driveirl.api import Agents, EgoState, MapContext, PlannerInput, Route
-from driveirl.features import FEATURE_NAMES, FeatureConfig, collate_features, compute_features
-from driveirl.model import (ARCHS, ModelConfig, ScoringNetwork, count_parameters,
+from driveirl.planning.features import FEATURE_NAMES, FeatureConfig, collate_features, compute_features
+from driveirl.planning.model import (ARCHS, ModelConfig, ScoringNetwork, count_parameters,
                             default_checkpoint_path, load_checkpoint, save_checkpoint,
                             untrained_model)
-from driveirl.proposals import PredictedAgents, ProposalSet
+from driveirl.planning.proposals import PredictedAgents, ProposalSet
 
 PAPER_PARAMS = 88_700
 

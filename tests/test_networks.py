@@ -13,8 +13,8 @@ from pathlib import Path
 import pytest
 import sumolib
 
-from cosim import networks
-from cosim.networks import NETWORKS_DIR, network_files
+from cosim.sumo import networks
+from cosim.sumo.networks import NETWORKS_DIR, network_files
 
 STRIP = NETWORKS_DIR / "strip"
 BLVD_SPEED = 15.6  # [m/s] 35 mph
@@ -109,7 +109,7 @@ def _programs(xml):
 
 
 # ------------------------------------------------------------------------------------------
-# cosim.networks
+# cosim.sumo.networks
 # ------------------------------------------------------------------------------------------
 def test_networks_module_lists_and_finds_files(strip, straight):
     assert {"strip", "straight"} <= set(networks.list_networks())

@@ -10,7 +10,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from driveirl.data.ngsim import (COLUMNS, FT_M, NPZ_NAME, VENDORED_DIR, load_pairs, pair_id_from_filename,
+from driveirl.learning.data.ngsim import (COLUMNS, FT_M, NPZ_NAME, VENDORED_DIR, load_pairs, pair_id_from_filename,
                                  split_pairs)
 
 SHARED = Path(__file__).resolve().parents[2] / "shared" / "data" / "ngsim_i80"
@@ -81,7 +81,7 @@ def test_units_against_the_raw_csv_in_feet():
     assert abs(pair.a_follower[k] - float(raw[k]["a_follower"]) * 0.3048) < 1e-4
     assert abs(pair.leader_length[k] - float(raw[k]["leader_length"]) * 0.3048) < 1e-5
     assert pair.t[k] == float(raw[k]["t"])
-    # the original 'spacing' column is the net gap (see driveirl/data/ngsim.py)
+    # the original 'spacing' column is the net gap (see driveirl/learning/data/ngsim.py)
     assert abs(pair.net_gap[k] - float(raw[k]["spacing"]) * 0.3048) < 1e-3
 
 
@@ -99,7 +99,7 @@ def test_both_formats_give_the_same_arrays():
 
 @needs_shared
 def test_vendor_script_is_deterministic_and_reproduces_the_copy(tmp_path):
-    from driveirl.data.vendor_ngsim import vendor
+    from driveirl.learning.data.vendor_ngsim import vendor
 
     vendor(SHARED, tmp_path / "a")
     vendor(SHARED, tmp_path / "b")
@@ -146,15 +146,15 @@ def test_split_is_deterministic_disjoint_and_order_free():
 
 
 def test_driveirl_data_never_imports_sumo_or_cosim():
-    code = ("import sys, driveirl.data.ngsim, driveirl.carfollow, driveirl.data.vendor_ngsim\n"
+    code = ("import sys, driveirl.learning.data.ngsim, driveirl.evaluation.carfollow, driveirl.learning.data.vendor_ngsim\n"
             "bad = [m for m in sys.modules if m.split('.')[0] in ('libsumo', 'traci', 'sumolib', 'cosim')]\n"
             "assert not bad, bad\n")
     subprocess.run([sys.executable, "-c", code], check=True)
 
 
 def test_irl_splits_are_the_trainers_and_partition_the_pairs():
-    from driveirl.data.ngsim import load_pairs, select_split
-    from driveirl.train import split_of
+    from driveirl.learning.data.ngsim import load_pairs, select_split
+    from driveirl.learning.train import split_of
 
     pairs = load_pairs()
     parts = {s: select_split(pairs, f"irl-{s}") for s in ("train", "val", "test")}

@@ -5,7 +5,7 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from driveirl.oracle import ExpertProjectionPlanner, reference_at
+from driveirl.evaluation.oracle import ExpertProjectionPlanner, reference_at
 from driveirl.registry import make_planner
 from tests.test_planner import scene
 

@@ -7,10 +7,10 @@ import numpy as np
 import pytest
 
 from driveirl.api import AgentKind, Agents, EgoState, Lane, MapContext, Planner, PlannerInput, PlanStatus, Route
-from driveirl.bench import bench_config, run_bench, synthetic_scene
+from driveirl.evaluation.bench import bench_config, run_bench, synthetic_scene
 from driveirl.geometry import arc_length, resample
-from driveirl.planner import DriveIRLPlanner
-from driveirl.proposals import ProposalSet
+from driveirl.planning.planner import DriveIRLPlanner
+from driveirl.planning.proposals import ProposalSet
 
 STAGES = {"generate", "predict", "filter", "features", "score", "total"}
 
@@ -92,7 +92,7 @@ def test_no_route_gives_emergency_stop():
 
 
 def test_untrained_default_model_warns_and_is_deterministic():
-    from driveirl.model import default_checkpoint_path
+    from driveirl.planning.model import default_checkpoint_path
 
     inp, m, r = scene([(80.0, 0.0, 8.0), (30.0, 3.5, 10.0)], ego_y=0.5)
     if default_checkpoint_path() is None:
@@ -116,8 +116,8 @@ def test_untrained_default_model_warns_and_is_deterministic():
 
 
 def test_planner_imports_no_simulator():
-    code = ("import sys, driveirl.planner, driveirl.bench, driveirl.cli, driveirl.safety, "
-            "driveirl.prediction, driveirl.generation, driveirl.ahead\n"
+    code = ("import sys, driveirl.planning.planner, driveirl.evaluation.bench, driveirl.cli, driveirl.planning.safety, "
+            "driveirl.planning.prediction, driveirl.planning.generation, driveirl.planning.ahead\n"
             "bad = [m for m in sys.modules if m.split('.')[0] in "
             "('traci', 'libsumo', 'sumolib', 'cosim')]\n"
             "assert not bad, bad\n")
@@ -209,8 +209,8 @@ def test_route_keeping_drops_rejoin_paths_that_leave_a_tight_turn():
 
 
 def test_config_options_may_be_mappings_as_read_from_json():
-    from driveirl.planner import DriveIRLPlanner
-    from driveirl.safety import SafetyConfig
+    from driveirl.planning.planner import DriveIRLPlanner
+    from driveirl.planning.safety import SafetyConfig
 
     p = DriveIRLPlanner(safety_cfg={"brake_decel": 3.5}, ttc_check_cfg=None)
     assert p.safety_cfg == SafetyConfig(brake_decel=3.5)

@@ -3,7 +3,7 @@ import pytest
 
 from driveirl.api import AgentKind, Agents, EgoState, Lane, MapContext
 from driveirl.geometry import arc_length, project_to_polyline, resample
-from driveirl.prediction import LanePathCache, PredictionConfig, predict
+from driveirl.planning.prediction import LanePathCache, PredictionConfig, predict
 
 T = np.arange(81) * 0.1
 
@@ -159,7 +159,7 @@ def test_invalid_slots_and_cache():
 
 def test_red_stop_line_becomes_a_stationary_box():
     from driveirl.api import Agents, EgoState, MapContext, Signal
-    from driveirl.prediction import PredictionConfig, predict
+    from driveirl.planning.prediction import PredictionConfig, predict
 
     ego = EgoState(t=0.0, x=0.0, y=0.0, yaw=0.0, v=10.0, a=0.0, steering=0.0)
     tgrid = np.arange(0, 8.01, 0.1)

@@ -8,8 +8,8 @@ import pytest
 
 from cosim.cli import main
 from cosim.record import load_config, record, run_specs
-from driveirl.data.demos import TAGS, windows
-from driveirl.data.mapio import load_map
+from driveirl.learning.data.demos import TAGS, windows
+from driveirl.learning.data.mapio import load_map
 from driveirl.runlog import MODE_EXPERT, RunLog
 
 TINY = "scenarios/record/record_tiny.yaml"

@@ -1,4 +1,4 @@
-"""Tests of cosim.report on small synthetic run logs (no SUMO run)."""
+"""Tests of cosim.reports.run_report on small synthetic run logs (no SUMO run)."""
 import base64
 import dataclasses
 import json
@@ -9,7 +9,7 @@ import pytest
 from matplotlib.figure import Figure
 from PIL import Image
 
-from cosim import report as R
+from cosim.reports import run_report as R
 from cosim.metrics import compute_metrics
 from driveirl.api import AgentKind
 from driveirl.runlog import MODE_EXPERT, RunLog

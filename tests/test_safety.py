@@ -2,10 +2,10 @@ import numpy as np
 import pytest
 
 from driveirl.api import AgentKind, EgoState, Route
-from driveirl.generation import ProposalConfig, generate
+from driveirl.planning.generation import ProposalConfig, generate
 from driveirl.geometry import arc_length, resample
-from driveirl.proposals import PredictedAgents
-from driveirl.safety import (
+from driveirl.planning.proposals import PredictedAgents
+from driveirl.planning.safety import (
     SafetyConfig,
     box_overlaps,
     braking_world,

@@ -8,9 +8,9 @@ import numpy as np
 import pytest
 import yaml
 
-from cosim.runner import simulate
-from cosim.scenario import ScenarioError, load_scenario
-from cosim.variation import VariationError, distributions, resolve, variant_rng
+from cosim.closed_loop.runner import simulate
+from cosim.scenarios.schema import ScenarioError, load_scenario
+from cosim.scenarios.variation import VariationError, distributions, resolve, variant_rng
 
 FAMILIES = sorted(Path("scenarios").glob("*.yaml"))
 EXPECTED = {"cut_in", "hard_brake", "stop_and_go", "start_from_stop", "pickup_dropoff", "pedestrian_crossing",

@@ -1,4 +1,4 @@
-"""Tests of cosim.suite_report on synthetic run records (no SUMO)."""
+"""Tests of cosim.reports.suite_report on synthetic run records (no SUMO)."""
 import base64
 import json
 import math
@@ -7,7 +7,7 @@ import re
 
 import pytest
 
-from cosim import suite_report as S
+from cosim.reports import suite_report as S
 
 
 def rec(planner="idm", family="cut_in", variant=0, km=10.0, auto_km=8.0, takeovers=(), collision=False,

@@ -5,9 +5,9 @@ from __future__ import annotations
 import numpy as np
 import pytest
 
-from cosim.runner import simulate
-from cosim.scenario import Takeover, parse_scenario
-from cosim.takeover import StepSnapshot, TakeoverMonitor
+from cosim.closed_loop.runner import simulate
+from cosim.scenarios.schema import Takeover, parse_scenario
+from cosim.closed_loop.takeover import StepSnapshot, TakeoverMonitor
 from driveirl.api import AgentKind, Agents, EgoState, Signal
 from driveirl.runlog import MODE_EXPERT, MODE_PLANNER
 

@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 import torch
 
-from driveirl.train import (ConfigError, Split, TrainConfig, accel_rng, apply_label_filter,
+from driveirl.learning.train import (ConfigError, Split, TrainConfig, accel_rng, apply_label_filter,
                             endpoint_error, focal_nll, label_filter_mask, perturb_accel,
                             perturb_ego, projection, scene_log_softmax, split_of, train)
 
@@ -143,20 +143,20 @@ def test_label_filter_config_validation(tmp_path):
     f.write_text("accel_aug_prob: 1.5\n")
     with pytest.raises(ConfigError, match="accel_aug_prob"):
         TrainConfig.load(f)
-    cfg = TrainConfig.load("driveirl/configs/train_cf_fix.yaml")
+    cfg = TrainConfig.load("driveirl/learning/configs/train_cf_fix.yaml")
     assert cfg.label_max_end_m == 5.0 and cfg.label_max_l2_m is None
     assert cfg.accel_aug() == {"max_mps2": 1.0, "prob": 1.0, "kinematic": True}
     assert cfg.out == "results/cache/driveirl_cf_fix.pt"  # not the shipped model
-    d = TrainConfig.load("driveirl/configs/train_default.yaml")  # the shipped model's start: no label
+    d = TrainConfig.load("driveirl/learning/configs/train_default.yaml")  # the shipped model's start: no label
     assert d.label_max_end_m is None and d.label_max_l2_m is None  # filter, the accel. augmentation
     assert d.accel_aug() == {"max_mps2": 1.0, "prob": 1.0, "kinematic": True}
     assert d.out == "driveirl/checkpoints/driveirl_round0.pt"
-    s = TrainConfig.load("driveirl/configs/train_rollout.yaml")  # + rollouts of the session-4 model
+    s = TrainConfig.load("driveirl/learning/configs/train_rollout.yaml")  # + rollouts of the session-4 model
     assert s.out == "results/cache/driveirl_rollout.pt"  # not shipped
     assert s.rollout_planners() == [{"planner": "driveirl", "options": {"checkpoint": d.out}}]
     assert {k: v for k, v in s.__dict__.items() if k not in ("name", "rollout_aug", "out")} == \
         {k: v for k, v in d.__dict__.items() if k not in ("name", "rollout_aug", "out")}
-    f = TrainConfig.load("driveirl/configs/train_finetune.yaml")  # the shipped model: round 1's
+    f = TrainConfig.load("driveirl/learning/configs/train_finetune.yaml")  # the shipped model: round 1's
     assert f.out == "driveirl/checkpoints/driveirl_default.pt"  # data, from the session-4 model
     assert f.init_checkpoint == d.out and f.rollout_aug == s.rollout_aug
     assert (f.epochs, f.t0_epochs, f.lr, f.eta_min) == (7, 7, 3e-4, 1e-5)
@@ -164,8 +164,8 @@ def test_label_filter_config_validation(tmp_path):
 
 def _scene_with_history():
     from driveirl.api import EgoState, PlannerInput
-    from driveirl.data.demos import ngsim_map, route_of, ngsim_log
-    from driveirl.data.ngsim import load_pairs
+    from driveirl.learning.data.demos import ngsim_map, route_of, ngsim_log
+    from driveirl.learning.data.ngsim import load_pairs
 
     pair = sorted(load_pairs(), key=lambda p: p.pair_id)[0]
     route = route_of(ngsim_log(pair))
@@ -217,14 +217,14 @@ def test_accel_augmentation_bounded_consistent_and_deterministic():
 
 
 def _tiny(tmp_path, name):
-    cfg = TrainConfig.load("driveirl/configs/train_tiny.yaml")
+    cfg = TrainConfig.load("driveirl/learning/configs/train_tiny.yaml")
     return TrainConfig(**{**cfg.__dict__, "cache_dir": str(tmp_path / f"cache_{name}"),
                           "out": str(tmp_path / f"{name}.pt"), "progress": False,
                           "sources": {"ngsim": {"stride_s": 4.0, "max_pairs": 6}}, "epochs": 3})
 
 
 def test_tiny_training_end_to_end(tmp_path):
-    from driveirl.model import load_checkpoint
+    from driveirl.planning.model import load_checkpoint
 
     cfg = _tiny(tmp_path, "a")
     r1 = train(cfg, log=lambda *a: None)
@@ -284,7 +284,7 @@ def test_projection_by_l2_with_yaw_prefers_the_aligned_candidate():
 
 def test_expert_proposal_is_the_expert_on_the_candidates_grid():
     from driveirl.api import Trajectory
-    from driveirl.train import expert_proposal
+    from driveirl.learning.train import expert_proposal
 
     t = np.arange(101) * 0.1
     ex = Trajectory(t=100.0 + t, x=3.0 + 10.0 * t, y=np.full(101, -2.0), yaw=np.zeros(101),
@@ -299,7 +299,7 @@ def test_expert_proposal_is_the_expert_on_the_candidates_grid():
 
 
 def test_label_options_validated_and_in_the_train_cache_key_only(tmp_path):
-    from driveirl.train import build_jobs
+    from driveirl.learning.train import build_jobs
 
     p = tmp_path / "c.yaml"
     p.write_text("demo: expert_itself\n")
@@ -320,7 +320,7 @@ def test_label_options_validated_and_in_the_train_cache_key_only(tmp_path):
 
 
 def test_open_loop_l2_of_the_chosen_candidate():
-    from driveirl.train import evaluate
+    from driveirl.learning.train import evaluate
 
     class Fixed(torch.nn.Module):  # reward = the 'r' feature: the argmax is known
         def forward(self, feats):
@@ -362,10 +362,10 @@ def test_tiny_training_with_the_loss_ablations(tmp_path):
 def test_rollout_scenes_put_the_ego_where_the_planner_drives_it():
     """Constant speed from the follower's first state: at t0 the ego is x0 + v0 t0 ahead of its
     start (log frame), its history 10 states at v0 0.1 s apart; leader and expert unchanged."""
-    from driveirl.baselines import ConstantSpeedPlanner
-    from driveirl.data.demos import ngsim_log, ngsim_map, windows
-    from driveirl.data.ngsim import load_pairs
-    from driveirl.train import rollout_scenes
+    from driveirl.baselines.idm import ConstantSpeedPlanner
+    from driveirl.learning.data.demos import ngsim_log, ngsim_map, windows
+    from driveirl.learning.data.ngsim import load_pairs
+    from driveirl.learning.train import rollout_scenes
 
     pair = sorted(load_pairs(None), key=lambda p: p.pair_id)[0]
     demos = windows(ngsim_log(pair), ngsim_map(), 3.0, source="ngsim", scenario_id=pair.pair_id)
@@ -390,7 +390,7 @@ def test_rollout_scenes_put_the_ego_where_the_planner_drives_it():
 def test_tiny_training_with_rollout_augmentation(tmp_path):
     base = _tiny(tmp_path, "ro")
     with pytest.raises(ConfigError, match="rollout_aug"):
-        TrainConfig.load("driveirl/configs/train_tiny.yaml", {"rollout_aug": {"options": {}}})
+        TrainConfig.load("driveirl/learning/configs/train_tiny.yaml", {"rollout_aug": {"options": {}}})
     cfg = TrainConfig(**{**base.__dict__, "epochs": 1, "rollout_aug": {"planner": "constant_speed"}})
     r = train(cfg, log=lambda *a: None)
     r0 = train(TrainConfig(**{**base.__dict__, "epochs": 1}), log=lambda *a: None)
@@ -416,7 +416,7 @@ def test_tiny_training_with_rollout_augmentation(tmp_path):
 def test_warm_start_loads_the_checkpoint_and_checks_its_configs(tmp_path):
     import shutil
 
-    from driveirl.train import build_jobs
+    from driveirl.learning.train import build_jobs
 
     base = _tiny(tmp_path, "ws")
     fresh = train(base, log=lambda *a: None)  # 3 epochs
@@ -435,7 +435,7 @@ def test_warm_start_loads_the_checkpoint_and_checks_its_configs(tmp_path):
         train(TrainConfig(**{**base.__dict__, "init_checkpoint": base.out, "model": {"embed_dim": 60}}),
               log=lambda *a: None)
     with pytest.raises(ConfigError, match="init_checkpoint"):
-        TrainConfig.load("driveirl/configs/train_tiny.yaml", {"init_checkpoint": 3})
+        TrainConfig.load("driveirl/learning/configs/train_tiny.yaml", {"init_checkpoint": 3})
     # a rollout checkpoint's shards are keyed by its content, not its path
     moved = tmp_path / "moved.pt"
     shutil.copy(base.out, moved)

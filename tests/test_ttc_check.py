@@ -5,8 +5,8 @@ import numpy as np
 import pytest
 
 from driveirl.api import AgentKind
-from driveirl.proposals import PredictedAgents, ProposalSet
-from driveirl.ttc_check import TTCCheckConfig, ttc_violations
+from driveirl.planning.proposals import PredictedAgents, ProposalSet
+from driveirl.planning.ttc_check import TTCCheckConfig, ttc_violations
 
 T = np.round(np.arange(81) * 0.1, 10)
 EGO_L, EGO_W = 4.8, 1.8

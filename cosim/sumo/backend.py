@@ -14,7 +14,7 @@ from xml.sax.saxutils import quoteattr
 
 import numpy as np
 
-from cosim.scenario import Scenario
+from cosim.scenarios.schema import Scenario
 from cosim.sumo.convert import angle_to_yaw, centre_to_front, front_to_centre, yaw_to_angle
 from driveirl.api import AgentKind, Agents, EgoState
 from driveirl.geometry import box_corners, boxes_overlap
@@ -136,7 +136,7 @@ def _parked_actors(sc: Scenario, meta: dict) -> list[str]:
 
 
 INSERT_ATTEMPTS = 30  # steps the ego's insertion is retried (clearing more road each time)
-MAX_DURATION_S = 3600.0  # [s] the longest scenario (cosim.scenario.Scenario.duration_s)
+MAX_DURATION_S = 3600.0  # [s] the longest scenario (cosim.scenarios.schema.Scenario.duration_s)
 
 
 class SimulatorStartError(RuntimeError):

@@ -50,7 +50,7 @@ base:
     pedestrians: {enabled: true, persons_per_hour: 200}
 
 # Families: runs = how many variants; density multiplies every flow; {uniform: [lo, hi]} draws
-# uniformly, {choice: [...]} picks one (cosim/variation.py); the ego start lane always reaches
+# uniformly, {choice: [...]} picks one (cosim/scenarios/variation.py); the ego start lane always reaches
 # the route's end without a lane
 # change (right turns from lane 1, lefts start on the pocket edge, lane 4).
 density: {choice: [0.4, 0.7, 1.0, 1.3]}

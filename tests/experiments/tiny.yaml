@@ -2,7 +2,7 @@
 # min) and IDM, on the tiny test suite.
 name: tiny
 title: "Tiny experiment (tests)"
-train_config: driveirl/configs/train_tiny.yaml
+train_config: driveirl/learning/configs/train_tiny.yaml
 suite: tests/suites/tiny.yaml
 rows:
   - {label: Tiny DriveIRL, train: {epochs: 1}}
