@@ -30,7 +30,7 @@ def make_planner(name: str, options: dict | None = None) -> Planner:
             planner = IDMPlanner(**{**IDM_NGSIM, **options})
             planner.name = "idm_ngsim"
         elif name == "constant_speed":
-            from driveirl.baselines.idm import ConstantSpeedPlanner
+            from driveirl.baselines.constant_speed import ConstantSpeedPlanner
             planner = ConstantSpeedPlanner(**options)
         elif name == "driveirl":
             from driveirl.planning.planner import DriveIRLPlanner

@@ -4,7 +4,7 @@ from __future__ import annotations
 import numpy as np
 
 from driveirl.api import PlannerInput, PlanResult
-from driveirl.baselines.idm import ConstantSpeedPlanner
+from driveirl.baselines.constant_speed import ConstantSpeedPlanner
 
 
 class BrakeAt(ConstantSpeedPlanner):

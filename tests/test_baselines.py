@@ -7,7 +7,9 @@ import numpy as np
 import pytest
 
 from driveirl.api import Agents, EgoState, MapContext, PlannerInput, Route
-from driveirl.baselines.idm import ConstantSpeedPlanner, IDMPlanner, speed_envelope
+from driveirl.baselines.constant_speed import ConstantSpeedPlanner
+from driveirl.baselines.idm import IDMPlanner
+from driveirl.baselines.route_follower import speed_envelope
 
 
 def _route(limit_of_s) -> Route:

@@ -362,7 +362,7 @@ def test_tiny_training_with_the_loss_ablations(tmp_path):
 def test_rollout_scenes_put_the_ego_where_the_planner_drives_it():
     """Constant speed from the follower's first state: at t0 the ego is x0 + v0 t0 ahead of its
     start (log frame), its history 10 states at v0 0.1 s apart; leader and expert unchanged."""
-    from driveirl.baselines.idm import ConstantSpeedPlanner
+    from driveirl.baselines.constant_speed import ConstantSpeedPlanner
     from driveirl.learning.data.demos import ngsim_log, ngsim_map, windows
     from driveirl.learning.data.ngsim import load_pairs
     from driveirl.learning.train import rollout_scenes
