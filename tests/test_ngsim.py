@@ -154,7 +154,7 @@ def test_driveirl_data_never_imports_sumo_or_cosim():
 
 def test_irl_splits_are_the_trainers_and_partition_the_pairs():
     from driveirl.learning.data.ngsim import load_pairs, select_split
-    from driveirl.learning.train import split_of
+    from driveirl.learning.data.split import split_of
 
     pairs = load_pairs()
     parts = {s: select_split(pairs, f"irl-{s}") for s in ("train", "val", "test")}

@@ -8,9 +8,13 @@ import numpy as np
 import pytest
 import torch
 
-from driveirl.learning.train import (ConfigError, Split, TrainConfig, accel_rng, apply_label_filter,
-                            endpoint_error, focal_nll, label_filter_mask, perturb_accel,
-                            perturb_ego, projection, scene_log_softmax, split_of, train)
+from driveirl.learning.augment import accel_rng, perturb_accel, perturb_ego
+from driveirl.learning.config import ConfigError, TrainConfig
+from driveirl.learning.data.split import split_of
+from driveirl.learning.labels import endpoint_error, projection
+from driveirl.learning.loss import focal_nll, scene_log_softmax
+from driveirl.learning.samples import Split, apply_label_filter, label_filter_mask
+from driveirl.learning.train import train
 
 
 def test_focal_loss_hand_computed():
@@ -284,7 +288,7 @@ def test_projection_by_l2_with_yaw_prefers_the_aligned_candidate():
 
 def test_expert_proposal_is_the_expert_on_the_candidates_grid():
     from driveirl.api import Trajectory
-    from driveirl.learning.train import expert_proposal
+    from driveirl.learning.labels import expert_proposal
 
     t = np.arange(101) * 0.1
     ex = Trajectory(t=100.0 + t, x=3.0 + 10.0 * t, y=np.full(101, -2.0), yaw=np.zeros(101),
@@ -299,7 +303,7 @@ def test_expert_proposal_is_the_expert_on_the_candidates_grid():
 
 
 def test_label_options_validated_and_in_the_train_cache_key_only(tmp_path):
-    from driveirl.learning.train import build_jobs
+    from driveirl.learning.cache import build_jobs
 
     p = tmp_path / "c.yaml"
     p.write_text("demo: expert_itself\n")
@@ -320,7 +324,7 @@ def test_label_options_validated_and_in_the_train_cache_key_only(tmp_path):
 
 
 def test_open_loop_l2_of_the_chosen_candidate():
-    from driveirl.learning.train import evaluate
+    from driveirl.learning.loss import evaluate
 
     class Fixed(torch.nn.Module):  # reward = the 'r' feature: the argmax is known
         def forward(self, feats):
@@ -365,7 +369,7 @@ def test_rollout_scenes_put_the_ego_where_the_planner_drives_it():
     from driveirl.baselines.constant_speed import ConstantSpeedPlanner
     from driveirl.learning.data.demos import ngsim_log, ngsim_map, windows
     from driveirl.learning.data.ngsim import load_pairs
-    from driveirl.learning.train import rollout_scenes
+    from driveirl.learning.augment import rollout_scenes
 
     pair = sorted(load_pairs(None), key=lambda p: p.pair_id)[0]
     demos = windows(ngsim_log(pair), ngsim_map(), 3.0, source="ngsim", scenario_id=pair.pair_id)
@@ -416,7 +420,7 @@ def test_tiny_training_with_rollout_augmentation(tmp_path):
 def test_warm_start_loads_the_checkpoint_and_checks_its_configs(tmp_path):
     import shutil
 
-    from driveirl.learning.train import build_jobs
+    from driveirl.learning.cache import build_jobs
 
     base = _tiny(tmp_path, "ws")
     fresh = train(base, log=lambda *a: None)  # 3 epochs

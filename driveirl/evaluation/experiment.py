@@ -147,7 +147,8 @@ def _cpu_self() -> float:
 # ---- training ---------------------------------------------------------------------------------
 def train_row(exp: Experiment, row: Row, root: Path = RESULTS, log=print) -> tuple[Path, dict]:
     """The row's checkpoint (trained unless cached) and its training costs."""
-    from driveirl.learning.train import TrainConfig, train
+    from driveirl.learning.config import TrainConfig
+    from driveirl.learning.train import train
 
     cfg = TrainConfig.load(exp.train_config, {**row.train, "out": ""})
     key = {k: v for k, v in json.loads(json.dumps(cfg.__dict__, default=str)).items()
@@ -276,7 +277,7 @@ def check_rows(exp: Experiment) -> None:
     before any work: ``ExperimentError`` naming the file and row, not a traceback after the rows
     before it were trained and run."""
     from driveirl.registry import PlannerLoadError, make_planner
-    from driveirl.learning.train import ConfigError, TrainConfig
+    from driveirl.learning.config import ConfigError, TrainConfig
 
     if exp.train_config:
         try:

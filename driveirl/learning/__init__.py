@@ -1,11 +1,18 @@
-"""Learning the scoring network by maximum-entropy inverse RL (paper Sec. 3.4 and 4).
+"""Learning the scoring network by maximum-entropy inverse RL (paper Sec. 3.4 and 4), in the
+order ``driveirl train`` runs it (``train``'s docstring tells the whole pipeline):
 
-- ``data``   demonstrations: SUMO-expert run logs and the NGSIM I-80 pairs cut into windows,
-  their map context and the train / val / test split;
-- ``train``  the training pipeline: candidates and labels, augmentation, the sharded feature
-  cache, the focal max-entropy loss and the training loop (``driveirl train``).
+- ``data/``    demonstrations: SUMO-expert run logs and NGSIM I-80 pairs cut into windows, their
+  map context and the train / val / test split; ``configs/`` the training configs;
+- ``config``   ``TrainConfig``, read and checked field by field;
+- ``labels``   one window's candidates (exactly as the planner makes them), the expert projected
+  onto the label set, the features;
+- ``augment``  the perturbed initial pose, the acceleration offset, DAgger rollout scenes;
+- ``cache``    the sharded feature cache: jobs, keys, spawn workers;
+- ``samples``  a split's cached samples as arrays, reduced budgets, the label filter;
+- ``loss``     the focal max-entropy NLL per scene and a split's evaluation;
+- ``train``    the training loop and the checkpoint it writes.
 
-Imports: the top of ``driveirl`` and ``planning`` (candidates are made exactly as the planner
-makes them); the closed-loop rollouts of DAgger rounds use ``evaluation.carfollow`` and the
-``registry``, imported where they run. Never SUMO.
+Imports: the top of ``driveirl`` and ``planning``; the closed-loop rollouts of DAgger rounds
+use ``evaluation.carfollow`` and the ``registry``, imported where they run (``augment``,
+``cache``). Never SUMO.
 """
