@@ -297,7 +297,8 @@ def run_suite(path: str | Path, out: Path | None = None, workers: int | None = N
               backend: Literal["local", "ray"] = "local", address: str | None = None,
               resume: bool = False, previous: Path | None = None, progress: bool = True) -> dict:
     """Run (or resume) a suite and write its report; returns the summary."""
-    from cosim.reports.suite_report import SummaryError, load_records, load_summary, summarize, write_suite_report
+    from cosim.reports.suite_report import write_suite_report
+    from cosim.reports.suite_summary import SummaryError, load_records, load_summary, summarize
 
     suite, files = load_suite(path)
     try:  # before any run: a bad --compare file must not cost the suite its report

@@ -15,7 +15,7 @@ import pytest
 
 from cosim.cli import main
 from cosim.suite import SuiteError, load_suite
-from cosim.reports.suite_report import load_records
+from cosim.reports.suite_summary import load_records
 
 TINY = "tests/suites/tiny.yaml"
 

@@ -1,4 +1,4 @@
-"""Tests of cosim.reports.suite_report on synthetic run records (no SUMO)."""
+"""Tests of cosim.reports.suite_summary and suite_report on synthetic run records (no SUMO)."""
 import base64
 import json
 import math
@@ -7,7 +7,8 @@ import re
 
 import pytest
 
-from cosim.reports import suite_report as S
+from cosim.reports import suite_report as R
+from cosim.reports import suite_summary as S
 
 
 def rec(planner="idm", family="cut_in", variant=0, km=10.0, auto_km=8.0, takeovers=(), collision=False,
@@ -66,7 +67,7 @@ def test_collisions_in_takeover_recovery_are_counted_and_shown():
     s = S.summarize([crash, own, rec("idm", "cut_in", 2)])
     g = s["planners"]["idm"]
     assert g["collisions"] == 2 and g["collisions_in_recovery"] == 1
-    assert S._score_cells(g)[0].endswith("; 1 of 2 in takeover recovery")
+    assert R._score_cells(g)[0].endswith("; 1 of 2 in takeover recovery")
     assert S.summarize([own])["planners"]["idm"]["collisions_in_recovery"] == 0
 
 
@@ -260,15 +261,15 @@ def written(tmp_path_factory, records):
     previous = S.summarize([r if r["planner"] != "idm" else rec("idm", r["family"], r["variant"], km=1000.0,
                                                                           auto_km=800.0, takeovers=[])
                             for r in records])
-    paths = S.write_suite_report(out, records, summary, previous)
+    paths = R.write_suite_report(out, records, summary, previous)
     return out, paths, summary
 
 
 def test_files_written(written):
     out, paths, summary = written
-    assert set(paths) == set(S.FILES)
+    assert set(paths) == set(R.FILES)
     for kind, p in paths.items():
-        assert p == out / S.FILES[kind] and p.stat().st_size > 0
+        assert p == out / R.FILES[kind] and p.stat().st_size > 0
     assert paths["takeover_rate"].read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     on_disk = json.loads(paths["summary"].read_text())
     assert on_disk["comparison"]["regressions"] >= 1
@@ -297,7 +298,7 @@ def test_html_self_contained(written):
 def test_empty_suite(tmp_path):
     s = S.summarize([])
     assert s["totals"]["runs"] == 0 and s["planners"] == {} and s["errors"] == []
-    paths = S.write_suite_report(tmp_path, [], s, previous=s)
+    paths = R.write_suite_report(tmp_path, [], s, previous=s)
     assert json.loads(paths["summary"].read_text())["comparison"]["entries"] == []
     assert "No finished runs." in paths["markdown"].read_text()
 
