@@ -26,10 +26,12 @@ Folder layout (``--out``, default ``results/suites/<name>``): ``suite.yaml`` (th
 """
 from __future__ import annotations
 
+import fcntl
 import json
 import math
 import multiprocessing as mp
 import os
+import signal
 import time
 from collections import deque
 from multiprocessing.connection import wait as mp_wait
@@ -43,6 +45,7 @@ from cosim.scenarios.schema import ScenarioError, Suite, deep_merge, format_vali
 from driveirl.registry import PlannerLoadError, make_planner
 
 RESULTS = "results.jsonl"
+LOCK = "suite.lock"  # held (flock) by the process running the suite in this folder
 POLL_S = 0.2  # [s] scheduler poll period
 KILL_GRACE_S = 5.0  # [s] a timed-out worker gets this long to terminate before it is killed
 
@@ -142,18 +145,50 @@ def run_task(task: dict) -> dict:
         # a planner exception is a bug to fix, not driving: the run is an error (its metrics kept)
         error = f"planner raised {len(crashes)} time(s), first at {crashes[0]['t_s']} s: {crashes[0]['detail']}"[:500] if crashes else None
         return dict(base, status="error" if crashes else "ok", error=error, seed=sc.seed,
+                    **({"error_kind": "planner"} if crashes else {}),
                     sim_s=round(rec["steps"] * sc.step_s, 3), metrics=metrics, takeovers=rec.get("takeovers", []),
                     events=rec.get("events", []), wall_s=round(time.perf_counter() - t0, 3))
     except Exception as err:  # the run is an error record; the suite goes on
         msg = " ".join(f"{type(err).__name__}: {err}".split())[:500]
-        return dict(base, status="error", error=msg, wall_s=round(time.perf_counter() - t0, 3))
+        return dict(base, status="error", error=msg, error_kind="run", wall_s=round(time.perf_counter() - t0, 3))
 
 
-def error_record(task: dict, message: str, wall_s: float) -> dict:
+# error_kind of an error record: 'planner' (the planner raised: a result, kept on --resume), 'run'
+# (the harness or SUMO raised inside the run: deterministic, kept), 'infrastructure' (the worker
+# died or the run timed out: redone by --resume)
+INFRASTRUCTURE = "infrastructure"
+
+
+def error_record(task: dict, message: str, wall_s: float, kind: str = INFRASTRUCTURE) -> dict:
     rec = {k: task[k] for k in ("run_id", "family", "variant")}
     if task["kind"] == "run":
         rec.update(planner=task["planner"], run_dir=task["run_dir"])
-    return dict(rec, status="error", error=message, wall_s=round(wall_s, 3))
+    return dict(rec, status="error", error=message, error_kind=kind, wall_s=round(wall_s, 3))
+
+
+def death_message(exitcode: int | None) -> str:
+    """What ended a worker process, by its exit code (negative: the signal that killed it)."""
+    if exitcode is not None and exitcode < 0:
+        try:
+            name = signal.Signals(-exitcode).name
+        except ValueError:
+            name = f"signal {-exitcode}"
+        how = f"killed by {name} (signal {-exitcode})"
+    else:
+        how = f"exit code {exitcode}"
+    return f"worker process died ({how}): SUMO or the planner crashed"
+
+
+def is_retried(rec: dict) -> bool:
+    """--resume redoes this record's run: an infrastructure error (records written before the
+    error kinds are told by their message)."""
+    if rec.get("status") != "error":
+        return False
+    kind = rec.get("error_kind")
+    if kind is None:
+        err = str(rec.get("error") or "")
+        return err.startswith(("worker process died", "timed out after", "WorkerCrashedError"))
+    return kind == INFRASTRUCTURE
 
 
 # ---- durable results ---------------------------------------------------------------------------
@@ -176,8 +211,14 @@ class ResultLog:
 
 # ---- backends ----------------------------------------------------------------------------------
 def _worker_main(conn) -> None:
-    import driveirl.planning.planner  # noqa: F401  (torch and friends load once per worker, not per run)
+    signal.signal(signal.SIGINT, signal.SIG_IGN)  # Ctrl-C is the suite's to handle: it ends the workers
+    # torch, SUMO and the rest load once per worker, before its first run's clock starts (on a
+    # busy machine they took most of a short run's timeout)
+    import cosim.run  # noqa: F401
+    import driveirl.planning.planner  # noqa: F401
+    import libsumo  # noqa: F401
 
+    conn.send("ready")
     while True:
         task = conn.recv()
         if task is None:
@@ -191,6 +232,7 @@ class _Worker:
         self.proc = ctx.Process(target=_worker_main, args=(child,), daemon=True)
         self.proc.start()
         child.close()
+        self.ready = False  # it has said "ready": its imports are done
         self.task: dict | None = None
         self.t0 = 0.0
 
@@ -213,17 +255,26 @@ class _Worker:
 
 
 def run_processes(tasks: Iterable[dict], workers: int, timeout_s: float, on_record: Callable[[dict], None]) -> None:
-    """Run tasks on ``workers`` spawned processes; a dead or timed-out worker is replaced."""
+    """Run tasks on ``workers`` spawned processes; a dead or timed-out worker is replaced. A run's
+    timeout counts from when a started worker (imports done) takes it."""
     ctx = mp.get_context("spawn")
     pending = deque(tasks)
     pool = [_Worker(ctx) for _ in range(min(workers, len(pending)))]
     try:
         while pending or any(w.task for w in pool):
             for w in pool:
-                if w.task is None and pending:
+                if w.ready and w.task is None and pending:
                     w.give(pending.popleft())
-            busy = [w for w in pool if w.task]
-            ready = set(mp_wait([w.conn for w in busy] + [w.proc.sentinel for w in busy], timeout=POLL_S))
+            watched = [w for w in pool if w.task or not w.ready]
+            ready = set(mp_wait([w.conn for w in watched] + [w.proc.sentinel for w in watched], timeout=POLL_S))
+            for w in pool:
+                if not w.ready and w.conn in ready:
+                    try:
+                        w.ready = w.conn.recv() == "ready"
+                    except (EOFError, OSError):
+                        pass
+                if not w.ready and not w.proc.is_alive():
+                    raise RuntimeError(f"a suite worker failed to start: {death_message(w.proc.exitcode)}")
             for i, w in enumerate(pool):
                 if not w.task:
                     continue
@@ -240,7 +291,7 @@ def run_processes(tasks: Iterable[dict], workers: int, timeout_s: float, on_reco
                 if w.proc.sentinel in ready or not w.proc.is_alive():
                     w.proc.join(KILL_GRACE_S)
                     code = w.proc.exitcode
-                    on_record(error_record(w.task, f"worker process died (exit code {code}): SUMO or the planner crashed", elapsed))
+                    on_record(error_record(w.task, death_message(code), elapsed))
                     w.stop(kill=True)
                     pool[i] = _Worker(ctx)
                 elif elapsed > timeout_s:
@@ -289,6 +340,29 @@ def run_ray(tasks: Iterable[dict], workers: int, timeout_s: float, on_record: Ca
 
 
 # ---- the suite ---------------------------------------------------------------------------------
+class FolderLock:
+    """An exclusive lock on a suite folder for the suite's life (``flock`` on ``suite.lock``,
+    which holds the owner's pid): a second suite, fresh or ``--resume``, on the same folder is a
+    ``SuiteError`` instead of running every run again beside the first. The kernel releases it
+    when the owner exits, killed or not."""
+
+    def __init__(self, out: Path):
+        out.mkdir(parents=True, exist_ok=True)
+        self.fd = os.open(out / LOCK, os.O_RDWR | os.O_CREAT, 0o644)
+        try:
+            fcntl.flock(self.fd, fcntl.LOCK_EX | fcntl.LOCK_NB)
+        except BlockingIOError:
+            owner = os.pread(self.fd, 32, 0).decode(errors="replace").strip() or "?"
+            os.close(self.fd)
+            raise SuiteError(f"{out}: a suite is running in this folder (pid {owner}); wait for it "
+                             f"to finish, or use --out elsewhere") from None
+        os.ftruncate(self.fd, 0)
+        os.pwrite(self.fd, str(os.getpid()).encode(), 0)
+
+    def release(self) -> None:
+        os.close(self.fd)  # closing the only descriptor drops the flock
+
+
 def default_out(suite: Suite) -> Path:
     return Path("results/suites") / suite.name
 
@@ -296,9 +370,9 @@ def default_out(suite: Suite) -> Path:
 def run_suite(path: str | Path, out: Path | None = None, workers: int | None = None,
               backend: Literal["local", "ray"] = "local", address: str | None = None,
               resume: bool = False, previous: Path | None = None, progress: bool = True) -> dict:
-    """Run (or resume) a suite and write its report; returns the summary."""
-    from cosim.reports.suite_report import write_suite_report
-    from cosim.reports.suite_summary import SummaryError, load_records, load_summary, summarize
+    """Run (or resume) a suite and write its report; returns the summary. ``--resume`` skips the
+    runs already recorded, except those that ended in an infrastructure error (redone)."""
+    from cosim.reports.suite_summary import SummaryError, load_summary
 
     suite, files = load_suite(path)
     try:  # before any run: a bad --compare file must not cost the suite its report
@@ -306,16 +380,32 @@ def run_suite(path: str | Path, out: Path | None = None, workers: int | None = N
     except SummaryError as err:
         raise SuiteError(f"--compare {err}") from None
     out = Path(out) if out else default_out(suite)
+    lock = FolderLock(out)
+    try:
+        return _run_locked(suite, files, out, workers, backend, address, resume, prev, progress)
+    finally:
+        lock.release()
+
+
+def _run_locked(suite: Suite, files: list[Path], out: Path, workers: int | None, backend: str,
+                address: str | None, resume: bool, prev: dict | None, progress: bool) -> dict:
+    """run_suite's work, with the folder locked."""
+    from cosim.reports.suite_report import write_suite_report
+    from cosim.reports.suite_summary import load_records, summarize
+
     results = out / RESULTS
     if results.exists() and not resume:
         raise SuiteError(f"{out}: holds a suite already ({RESULTS}); pass --resume to finish it, or --out elsewhere")
-    out.mkdir(parents=True, exist_ok=True)
     resolved = suite.model_dump(mode="json")
     if resume and (out / "suite.yaml").exists() and yaml.safe_load((out / "suite.yaml").read_text()) != resolved:
         raise SuiteError(f"{out}: was started from a different suite; --resume needs the same suite file")
     (out / "suite.yaml").write_text(yaml.safe_dump(resolved, sort_keys=False))
     experts, runs = make_tasks(suite, files, out)
-    done = {r["run_id"] for r in load_records(results)}
+    previous_records = load_records(results)
+    done = {r["run_id"] for r in previous_records if not is_retried(r)}
+    retried = sum(is_retried(r) for r in previous_records)
+    if retried and progress:
+        print(f"retrying {retried} run(s) that ended in an infrastructure error (worker died, timed out)", flush=True)
     todo = [t for t in runs if t["run_id"] not in done]
     needed = {(t["family"], t["variant"]) for t in todo}
     experts = [t for t in experts if (t["family"], t["variant"]) in needed]

@@ -43,7 +43,7 @@ def test_the_suite_writes_its_records_and_report(uninterrupted):
     assert s["planners"]["constant_speed"]["takeovers"] >= 3 and s["planners"]["idm"]["takeovers"] == 0
 
 
-def test_killed_then_resumed_on_one_worker_gives_the_same_summary(uninterrupted, tmp_path):
+def test_killed_then_resumed_on_one_worker_gives_the_same_summary(uninterrupted, tmp_path, capsys):
     out = tmp_path / "b"
     proc = subprocess.Popen([sys.executable, "-m", "cosim.cli", "suite", TINY, "--out", str(out), "--workers", "2"],
                             start_new_session=True, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL)
@@ -51,6 +51,11 @@ def test_killed_then_resumed_on_one_worker_gives_the_same_summary(uninterrupted,
     deadline = time.monotonic() + 120
     while time.monotonic() < deadline and not (results.exists() and results.read_text().count("\n") >= 2):
         time.sleep(0.1)
+    # the folder is locked while its suite runs: a second one, resumed or fresh, is one line
+    for argv in (["--resume"], []):
+        assert main(["suite", TINY, "--out", str(out), *argv]) == 2
+        err = capsys.readouterr().err.strip()
+        assert f"a suite is running in this folder (pid {proc.pid})" in err and "\n" not in err, err
     os.killpg(proc.pid, signal.SIGKILL)  # the suite and its workers, mid-way
     proc.wait()
     n_before = len(load_records(results))
@@ -86,11 +91,28 @@ def test_faults_are_error_records_and_the_other_runs_finish(tmp_path):
     recs = {r["planner"]: r for r in load_records(out / "results.jsonl")}
     assert recs["idm"]["status"] == "ok" and recs["idm"]["metrics"]["distance_m"] > 10.0
     assert recs["raises"]["status"] == "error" and "planner exploded" in recs["raises"]["error"]
-    assert recs["dies"]["status"] == "error" and "worker process died" in recs["dies"]["error"]
+    assert recs["dies"]["status"] == "error" and "worker process died (killed by SIGKILL (signal 9))" in recs["dies"]["error"]
     assert recs["hangs"]["status"] == "error" and "timed out after 15 s" in recs["hangs"]["error"]
+    assert {p: recs[p].get("error_kind") for p in recs} == {"idm": None, "raises": "planner", "dies": "infrastructure",
+                                                           "hangs": "infrastructure"}
     s = json.loads(_summary(out))
     assert {e["planner"] for e in s["errors"]} == {"raises", "dies", "hangs"}
+    # --resume redoes the infrastructure errors (worker died, timed out), keeps the planner's error
     assert main(["suite", "tests/suites/faults.yaml", "--out", str(out), "--fail-on-error", "--resume"]) == 1
+    lines = [json.loads(x) for x in (out / "results.jsonl").read_text().splitlines()]
+    assert sorted(r["planner"] for r in lines) == ["dies", "dies", "hangs", "hangs", "idm", "raises"]
+
+
+def test_error_kinds_and_worker_deaths():
+    from cosim.suite import death_message, is_retried
+
+    assert death_message(-9) == "worker process died (killed by SIGKILL (signal 9)): SUMO or the planner crashed"
+    assert "exit code 3" in death_message(3) and "killed by SIGSEGV (signal 11)" in death_message(-11)
+    assert is_retried({"status": "error", "error_kind": "infrastructure"})
+    assert not is_retried({"status": "error", "error_kind": "planner"}) and not is_retried({"status": "ok"})
+    # records written before error kinds existed are told by their message
+    assert is_retried({"status": "error", "error": "timed out after 15 s"})
+    assert not is_retried({"status": "error", "error": "planner raised 1 time(s), first at 5.0 s: x"})
 
 
 @pytest.mark.parametrize("text, where", [

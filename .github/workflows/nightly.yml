@@ -1,5 +1,6 @@
 # Nightly stress suite: every scenario family, randomized variants, four planners; publishes the
-# takeover-rate report as an artifact and flags significant regressions against the previous night.
+# takeover-rate report as an artifact and flags significant regressions against the previous night;
+# the job fails when any run ended in an error (the report is still published).
 name: nightly-stress-suite
 on:
   schedule:
@@ -33,7 +34,7 @@ jobs:
         run: |
           COMPARE=""
           if [ -f previous/summary.json ]; then COMPARE="--compare previous/summary.json"; fi
-          cosim suite scenarios/suites/nightly.yaml --out results/suites/nightly --workers "$(nproc)" $COMPARE
+          cosim suite scenarios/suites/nightly.yaml --out results/suites/nightly --workers "$(nproc)" --fail-on-error $COMPARE
       - name: Publish the report
         if: always()
         uses: actions/upload-artifact@v4
