@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import sys
+import tempfile
 from pathlib import Path
 
 from driveirl.argtypes import OneLineParser, int_at_least
@@ -11,6 +12,23 @@ from driveirl.argtypes import OneLineParser, int_at_least
 
 class UsageError(Exception):
     pass
+
+
+def check_writable_dir(path: Path, what: str) -> None:
+    """``path`` is, or can be made, a folder this process can write into (probed with a
+    temporary file, so a read-only mount or folder is found before any simulation); no folder
+    is created here."""
+    if path.exists() and not path.is_dir():
+        raise UsageError(f"{what} {path}: is a file, expected a folder")
+    probe = path
+    while not probe.exists():
+        probe = probe.parent
+    if not probe.is_dir():
+        raise UsageError(f"{what} {path}: {probe} is a file, expected a folder")
+    try:
+        tempfile.TemporaryFile(dir=probe).close()
+    except OSError as err:
+        raise UsageError(f"{what} {path}: cannot write into {probe} ({err.strerror})") from None
 
 
 def _cmd_run(args) -> int:
@@ -32,6 +50,7 @@ def _cmd_run(args) -> int:
             raise UsageError("--no-safety-filter applies to --planner driveirl only")
         options["safety_filter"] = False
     out_dir = Path(args.out) if args.out else (Path(sc.outputs.dir) if sc.outputs.dir else default_out_dir(sc, planner))
+    check_writable_dir(out_dir, "--out" if args.out else "the run folder")
     record = run_scenario(sc, planner, options, out_dir, gui=args.gui)
     print(summary_table(record))
     print(f"wrote {out_dir}")

@@ -5,6 +5,8 @@ Writes into the run folder:
   timing.json    planner wall times and run wall time (not deterministic, kept apart)
   log.npz        the per-step RunLog (ego, plan, nearby agents); expert_log.npz beside it
   report.md, report.html, timeseries.png, topdown.png, replay.gif   the per-run report (cosim/reports/run_report.py)
+  INCOMPLETE     present only while the run is being made: a folder that still has it was
+                 interrupted or failed, and its files are not a finished run
 """
 from __future__ import annotations
 
@@ -21,7 +23,9 @@ from cosim.metrics import compute_metrics
 from cosim.reports.run_report import write_report
 from cosim.closed_loop.runner import EXPERT, RunOutput, expert_reference, simulate
 from cosim.scenarios.schema import Scenario
+from driveirl.registry import make_planner
 
+INCOMPLETE = "INCOMPLETE"
 SUMMARY_KEYS = ("safety", "comfort", "progress", "l2_yaw_m", "collision", "tailgate", "min_ttc_s",
                 "nuplan_score", "distance_m", "autonomous_distance_m", "takeover_count")
 
@@ -53,14 +57,18 @@ def _checkpoint_info(info: dict) -> dict:
 
 def run_scenario(sc: Scenario, planner: str, options: dict, out_dir: Path, gui: bool = False,
                  expert_cache: Path | None = Path("results/cache/expert")) -> dict:
-    """Run, score against the expert, write the run folder; returns the metrics dict."""
+    """Run, score against the expert, write the run folder; returns the metrics dict. The
+    planner is made first, so a bad one fails before any file or simulation."""
+    built = make_planner(planner, options) if planner != EXPERT else None
     out_dir.mkdir(parents=True, exist_ok=True)
+    marker = out_dir / INCOMPLETE
+    marker.write_text("cosim run has not finished this folder (still running, interrupted or failed)\n")
     expert_log = None
     if planner != EXPERT and sc.outputs.expert_reference:
         expert_log = expert_reference(sc, expert_cache)
         if sc.outputs.log:
             expert_log.save(out_dir / "expert_log.npz")
-    out: RunOutput = simulate(sc, planner, options, run_dir=out_dir, gui=gui, reference=expert_log)
+    out: RunOutput = simulate(sc, planner, options, run_dir=out_dir, gui=gui, reference=expert_log, built=built)
     # the expert is its own reference: L2 0 and progress ratio 1, as in the paper's Table 3
     metrics = compute_metrics(out.log, out.log if planner == EXPERT else expert_log)
     record = {
@@ -81,6 +89,7 @@ def run_scenario(sc: Scenario, planner: str, options: dict, out_dir: Path, gui: 
         out.log.save(out_dir / "log.npz")
     if sc.outputs.report:
         write_report(out_dir, record, out.log, expert_log, replay=sc.outputs.replay)
+    marker.unlink()
     return record
 
 

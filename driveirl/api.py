@@ -173,6 +173,12 @@ class PlanResult:
     info: dict[str, object] = field(default_factory=dict)
 
 
+class PlannerConfigError(ValueError):
+    """A planner cannot be built from its options or files (e.g. a checkpoint that is not one);
+    the message is one line naming the option or file. Raised by constructors, so the harness
+    reports it before any simulation."""
+
+
 @runtime_checkable
 class Planner(Protocol):
     """What the harness calls. ``reset`` once per run, ``plan`` at every planning step."""

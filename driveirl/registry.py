@@ -5,7 +5,7 @@ import importlib
 import os
 import sys
 
-from driveirl.api import Planner
+from driveirl.api import Planner, PlannerConfigError
 
 BUILTIN = ("driveirl", "idm", "idm_ngsim", "constant_speed", "expert_projection")
 
@@ -50,10 +50,15 @@ def make_planner(name: str, options: dict | None = None) -> Planner:
         else:
             raise PlannerLoadError(
                 f"unknown planner '{name}' (expected one of {', '.join(BUILTIN)}, expert, or module:Class)")
+    except PlannerLoadError:
+        raise
     except TypeError as err:
         raise PlannerLoadError(f"planner '{name}': bad options {sorted(options)}: {err}") from None
-    except FileNotFoundError as err:  # e.g. options: {checkpoint: a path that is not there}
+    except (FileNotFoundError, PlannerConfigError) as err:  # options: {checkpoint: a missing or broken file}
         raise PlannerLoadError(f"planner '{name}': {err}") from None
+    except Exception as err:  # a user's planner whose constructor raises: before any simulation
+        msg = " ".join(f"{type(err).__name__}: {err}".split())[:300]
+        raise PlannerLoadError(f"planner '{name}': its constructor raised {msg}") from None
     if not isinstance(planner, Planner):
         raise PlannerLoadError(f"planner '{name}' does not implement reset(map, route) and plan(inp)")
     return planner

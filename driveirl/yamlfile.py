@@ -14,6 +14,12 @@ def read_mapping(path: str | Path, error: type[Exception], empty_ok: bool = Fals
         d = yaml.safe_load(Path(path).read_text())
     except FileNotFoundError:
         raise error(f"{path}: file not found{missing_hint}") from None
+    except IsADirectoryError:
+        raise error(f"{path}: is a folder, expected a YAML file") from None
+    except UnicodeDecodeError:
+        raise error(f"{path}: not a text file (expected UTF-8 YAML)") from None
+    except PermissionError:
+        raise error(f"{path}: cannot be read (permission denied)") from None
     except yaml.YAMLError as err:
         raise error(f"{path}: not valid YAML: {str(err).splitlines()[0]}") from None
     if d is None and empty_ok:

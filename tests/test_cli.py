@@ -32,6 +32,8 @@ ego: {route: main, start_lane: 1}
     (BASE + "events: [{trigger: {type: after, event: x}, action: {type: stop}}]\n", "field 'events.0.trigger.event'"),
     (BASE + "events: [{action: {type: cut_in, gap_m: {uniform: [9, 3]}}}]\n", "field 'events.0.action.gap_m.uniform'"),
     (BASE.replace("route: main", "route: nowhere"), "unknown route 'nowhere'"),
+    (BASE.replace("network: straight", "network: nosuch"), "field 'network': unknown network 'nosuch' (expected one of straight, strip"),
+    (BASE.replace("network: straight", "network: ../networks/straight"), "field 'network': unknown network '../networks/straight'"),
     (BASE.replace("start_lane: 1", "start_lane: 7"), "has no lane 7"),
     ("name: [unclosed\n", "not valid YAML"),
     (BASE + "traffic: {flows: [{route: main, vehs_per_hour: 100, stop_at: nowhere}]}\n",
@@ -43,6 +45,20 @@ def test_bad_scenario_is_one_line_exit_2(tmp_path, capsys, text, needle):
     err = capsys.readouterr().err.strip()
     assert needle in err and path in err
     assert "\n" not in err and "Traceback" not in err
+
+
+@pytest.mark.parametrize("prog", ["cosim run", "cosim suite", "cosim record", "driveirl train", "driveirl experiment"])
+def test_a_folder_or_binary_file_as_yaml_is_one_line(tmp_path, capsys, prog):
+    from driveirl.cli import main as driveirl_main
+
+    (tmp_path / "dir.yaml").mkdir()
+    (tmp_path / "bin.yaml").write_bytes(bytes(range(128, 256)))
+    tool, command = prog.split()
+    for name, needle in (("dir.yaml", "is a folder, expected a YAML file"), ("bin.yaml", "not a text file")):
+        argv = [command, str(tmp_path / name)] + (["--out", str(tmp_path / "o")] if tool == "cosim" else [])
+        assert (main if tool == "cosim" else driveirl_main)(argv) == 2
+        err = capsys.readouterr().err.strip()
+        assert needle in err and name in err and "\n" not in err, err
 
 
 def test_missing_file_and_bad_planner(tmp_path, capsys):
@@ -63,6 +79,51 @@ def test_console_script_runs_a_scenario(tmp_path):
     assert "nuplan_score" in res.stdout
     for name in ("metrics.json", "timing.json", "log.npz", "expert_log.npz", "report.md"):
         assert (out / name).exists(), name
+    assert not (out / "INCOMPLETE").exists()  # the marker goes once the folder is complete
+
+
+class Boom:
+    """A planner whose constructor raises (``tests.test_cli:Boom``)."""
+
+    def __init__(self):
+        raise RuntimeError("no config here")
+
+
+def test_bad_planners_and_out_fail_before_any_simulation(tmp_path, capsys):
+    """A misspelt planner, a constructor that raises, a broken checkpoint or an --out that cannot
+    be a folder: one line, exit 2, no run folder left behind (the expert reference not run)."""
+    path = _write(tmp_path, BASE)
+    rand, trunc = tmp_path / "rand.pt", tmp_path / "trunc.pt"
+    rand.write_bytes(bytes(range(256)) * 8)
+    from driveirl.planning.model import default_checkpoint_path
+
+    trunc.write_bytes(default_checkpoint_path().read_bytes()[:5000])
+    a_file = tmp_path / "a_file"
+    a_file.write_text("x")
+    cases = [
+        (["--planner", "nosuch"], "unknown planner 'nosuch'"),
+        (["--planner", "tests.test_cli:Boom"], "its constructor raised RuntimeError: no config here"),
+        (["--planner", "driveirl", "--no-replay"], "not a readable DriveIRL checkpoint"),
+    ]
+    for i, (argv, needle) in enumerate(cases):
+        out = tmp_path / f"o{i}"
+        if i == 2:
+            for ck in (rand, trunc):
+                d = tmp_path / "sc.yaml"
+                d.write_text(BASE + f"planner: {{name: driveirl, options: {{checkpoint: {ck}}}}}\n")
+                assert main(["run", str(d), "--out", str(out)]) == 2
+                err = capsys.readouterr().err.strip()
+                assert needle in err and str(ck) in err and "\n" not in err, err
+                assert not out.exists()
+            continue
+        assert main(["run", path, *argv, "--out", str(out)]) == 2
+        err = capsys.readouterr().err.strip()
+        assert needle in err and "\n" not in err, err
+        assert not out.exists()
+    for out, needle in ((a_file, "is a file, expected a folder"), (a_file / "sub", "is a file, expected a folder")):
+        assert main(["run", path, "--planner", "idm", "--out", str(out)]) == 2
+        err = capsys.readouterr().err.strip()
+        assert needle in err and "\n" not in err, err
 
 
 @pytest.mark.parametrize("text, needle", [

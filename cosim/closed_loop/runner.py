@@ -36,7 +36,7 @@ from cosim.sumo.backend import EGO_ID, SumoSim, write_demand
 from cosim.sumo.convert import front_to_centre
 from cosim.sumo.mapping import build_route, load_net_map, route_edges
 from cosim.closed_loop.takeover import StepSnapshot, TakeoverMonitor
-from driveirl.api import EgoState, PlannerInput, PlanResult, Signal
+from driveirl.api import EgoState, Planner, PlannerInput, PlanResult, Signal
 from driveirl.geometry import box_corners, interpolate_polyline
 from driveirl.registry import make_planner
 from driveirl.geometry import RouteProjector
@@ -72,10 +72,11 @@ def _signal_state(c: str) -> str:
 
 def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = None,
              run_dir: Path | None = None, gui: bool = False, socket: bool = False,
-             reference: RunLog | None = None) -> RunOutput:
+             reference: RunLog | None = None, built: Planner | None = None) -> RunOutput:
     """Run ``sc`` once in closed loop and return its log. No files besides SUMO's own.
     ``reference``: the expert run, handed to planners that take one (``set_reference``: the
-    expert-projection oracle)."""
+    expert-projection oracle). ``built``: the planner already made from ``planner_name`` and
+    ``planner_options`` (``cosim run`` makes it before anything else, so a bad one fails first)."""
     wall0 = time.perf_counter()
     files = network_files(sc.network)
     net_map = load_net_map(str(files.net))
@@ -86,7 +87,8 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
     demand = write_demand(sc, files.meta, run_dir / "demand.rou.xml", sc.ego.length_m, sc.ego.width_m,
                           net=net_map.net)
     external = planner_name != EXPERT
-    planner = make_planner(planner_name, planner_options if planner_options is not None else sc.planner.options) if external else None
+    planner = (built or make_planner(planner_name, planner_options if planner_options is not None else sc.planner.options)) \
+        if external else None
     if reference is not None and hasattr(planner, "set_reference"):
         planner.set_reference(reference.t, reference.ego_xy)
 

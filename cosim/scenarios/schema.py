@@ -9,7 +9,7 @@ from pathlib import Path
 from typing import Annotated, Any, Literal, Union
 
 import yaml
-from pydantic import BaseModel, ConfigDict, Field, ValidationError, model_validator
+from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from cosim.scenarios.variation import VariationError, resolve, variant_rng
 
@@ -274,6 +274,17 @@ class Scenario(_Model):
     planner: PlannerSpec = PlannerSpec()
     outputs: Outputs = Outputs()
 
+    @field_validator("network")
+    @classmethod
+    def _shipped_network(cls, name: str) -> str:
+        """One of the folders under networks/ by name (never a path that could leave it)."""
+        from cosim.sumo.networks import list_networks
+
+        known = list_networks()
+        if name not in known:
+            raise ValueError(f"unknown network {name!r} (expected one of {', '.join(known)}: a folder under networks/)")
+        return name
+
     @model_validator(mode="after")
     def _replan_multiple(self):
         ratio = self.planner.replan_s / self.step_s
@@ -414,6 +425,12 @@ def read_yaml(path: Path, error: type[Exception]):
         return yaml.safe_load(path.read_text())
     except FileNotFoundError:
         raise error(f"{path}: file not found") from None
+    except IsADirectoryError:
+        raise error(f"{path}: is a folder, expected a YAML file") from None
+    except UnicodeDecodeError:
+        raise error(f"{path}: not a text file (expected UTF-8 YAML)") from None
+    except PermissionError:
+        raise error(f"{path}: cannot be read (permission denied)") from None
     except yaml.YAMLError as err:
         raise error(f"{path}: not valid YAML: {str(err).splitlines()[0]}") from None
 

@@ -76,6 +76,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
+from driveirl.api import PlannerConfigError
 from driveirl.learning.augment import ROLLOUT_DRAW
 from driveirl.learning.cache import build_cache, build_jobs, progress_bar, sha256_file
 from driveirl.learning.config import ConfigError, TrainConfig, config_dict
@@ -111,7 +112,10 @@ def warm_start(path: str, mcfg, fcfg) -> tuple[dict, dict]:
 
     if not Path(path).is_file():
         raise FileNotFoundError(f"init_checkpoint: checkpoint not found: {path}")
-    init, meta = load_checkpoint(path)
+    try:
+        init, meta = load_checkpoint(path)
+    except PlannerConfigError as err:
+        raise ConfigError(f"field 'init_checkpoint': {err}") from None
     for what, mine in (("model config", mcfg), ("feature config", fcfg)):
         if meta[what.replace(" ", "_")] != mine:
             raise ConfigError(f"{path}: field 'init_checkpoint': its {what} differs from the "

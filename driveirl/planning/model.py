@@ -60,6 +60,7 @@ import numpy as np
 import torch
 from torch import nn
 
+from driveirl.api import PlannerConfigError
 from driveirl.planning.features import FeatureConfig
 
 ARCHS = ("base", "monofeature_fc", "siloed_fc")
@@ -309,12 +310,21 @@ def save_checkpoint(path, model: ScoringNetwork, cfg: ModelConfig | None = None,
 
 def load_checkpoint(path) -> tuple[ScoringNetwork, dict]:
     """The model (eval mode) and meta; meta also gets 'trained', 'model_config' and
-    'feature_config' (as ModelConfig / FeatureConfig objects)."""
-    ck = torch.load(Path(path), map_location="cpu", weights_only=True)
-    cfg = ModelConfig.from_dict(ck["model_config"])
-    fcfg = FeatureConfig.from_dict(ck["feature_config"])
-    model = ScoringNetwork(cfg, fcfg)
-    model.load_state_dict(ck["state_dict"])
+    'feature_config' (as ModelConfig / FeatureConfig objects). A file that is not a readable
+    checkpoint of this format (truncated, random bytes, another model) is a PlannerConfigError."""
+    if Path(path).is_dir():
+        raise PlannerConfigError(f"checkpoint {path}: is a folder, expected a .pt file")
+    try:
+        ck = torch.load(Path(path), map_location="cpu", weights_only=True)
+        cfg = ModelConfig.from_dict(ck["model_config"])
+        fcfg = FeatureConfig.from_dict(ck["feature_config"])
+        model = ScoringNetwork(cfg, fcfg)
+        model.load_state_dict(ck["state_dict"])
+    except FileNotFoundError:
+        raise
+    except Exception as err:  # torch's unpickling / zip / key / shape errors
+        raise PlannerConfigError(f"checkpoint {path}: not a readable DriveIRL checkpoint "
+                                 f"({type(err).__name__})") from None
     model.eval()
     meta = dict(ck.get("meta", {}))
     meta.update(trained=bool(ck.get("trained", False)), model_config=cfg, feature_config=fcfg)

@@ -98,12 +98,16 @@ def _make_pair(pair_id: str, cols: dict[str, np.ndarray], lane: int, source: str
 
 
 def _load_npz(path: Path) -> list[Pair]:
-    with np.load(path, allow_pickle=False) as z:
-        ids = [str(s) for s in z["pair_id"]]
-        off = z["offsets"]
-        cols = {c: z[c] for c in COLUMNS}
-        lane = z["lane"]
-        source = [str(s) for s in z["source"]]
+    try:
+        with np.load(path, allow_pickle=False) as z:
+            ids = [str(s) for s in z["pair_id"]]
+            off = z["offsets"]
+            cols = {c: z[c] for c in COLUMNS}
+            lane = z["lane"]
+            source = [str(s) for s in z["source"]]
+    except (OSError, ValueError, KeyError, EOFError) as err:  # not an npz, pickled, or other columns
+        raise ValueError(f"{path}: not a pairs file of this format ({type(err).__name__}: "
+                         f"{' '.join(str(err).split())[:80]})") from None
     out = []
     for i, pid in enumerate(ids):
         sl = slice(int(off[i]), int(off[i + 1]))
