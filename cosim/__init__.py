@@ -8,7 +8,8 @@ metrics and the reports. The only package that imports SUMO (libsumo, traci, sum
   tracker, the takeover monitor, drivable-area checks;
 - ``sumo``: SUMO itself: the simulation backend, frame conversion, network reading, the shipped
   networks;
-- ``metrics``: the paper's and nuPlan's metrics as pure functions of a run log;
+- ``metrics`` (with ``route_metrics``, its route projections in bounded memory): the paper's and
+  nuPlan's metrics as pure functions of a run log;
 - ``reports``: the per-run and suite reports (Markdown and self-contained HTML).
 
 Imports: anything in ``driveirl`` (through its ``api``, ``registry`` and the run log).

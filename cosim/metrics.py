@@ -80,8 +80,8 @@ from scipy.signal import savgol_filter
 
 from driveirl.planning.ahead import clipped_x_range
 from driveirl.runlog import MODE_PLANNER, RunLog
-from driveirl.geometry import (box_corners, boxes_overlap, interpolate_polyline, project_to_polyline,
-                               projected_contact, wrap_angle)
+from driveirl.geometry import box_corners, boxes_overlap, projected_contact, wrap_angle
+from cosim.route_metrics import route_arc_length, route_distance  # noqa: F401 (public here too)
 
 # ---- thresholds ---------------------------------------------------------------------------
 OFFROAD_THRESHOLD_M = 0.3  # [m] nuPlan drivable_area_compliance max_violation_threshold
@@ -318,23 +318,7 @@ def comfort_checks(signals: dict[str, np.ndarray]) -> dict[str, bool]:
 
 
 # ---- progress and route -------------------------------------------------------------------
-def route_arc_length(log: RunLog, xy: np.ndarray | None = None) -> np.ndarray:
-    """Arc length s (T,) [m] along log.route_xy of the projection of xy (default: the ego centre)."""
-    xy = log.ego_xy if xy is None else xy
-    s, _, _ = project_to_polyline(xy, np.asarray(log.route_xy, float), np.asarray(log.route_s, float))
-    return s
-
-
-def route_distance(log: RunLog, xy: np.ndarray | None = None) -> np.ndarray:
-    """Euclidean distance (T,) [m] from xy (default: the ego centre) to the route polyline."""
-    xy = log.ego_xy if xy is None else xy
-    route = np.asarray(log.route_xy, float)
-    rs = np.asarray(log.route_s, float)
-    s, _, _ = project_to_polyline(xy, route, rs)
-    foot, _ = interpolate_polyline(route, rs, s)
-    return np.linalg.norm(xy - foot, axis=-1)
-
-
+# route_arc_length, route_distance: cosim/route_metrics.py (chunked projections, flat memory)
 def progress(log: RunLog) -> tuple[float, float]:
     """(route_progress [m], max_route_deviation [m]).
 
@@ -345,7 +329,7 @@ def progress(log: RunLog) -> tuple[float, float]:
     if log.n_steps == 0:
         return 0.0, 0.0
     s = route_arc_length(log)
-    return float(s[-1] - s[0]), float(route_distance(log).max())
+    return float(s[-1] - s[0]), float(route_distance(log, s=s).max())
 
 
 def _step_lengths(log: RunLog) -> np.ndarray:

@@ -8,8 +8,9 @@ import numpy as np
 import pytest
 
 from cosim import metrics as M
+from cosim import route_metrics as RM
 from driveirl.runlog import MODE_EXPERT, MODE_PLANNER, RunLog
-from driveirl.geometry import wrap_angle
+from driveirl.geometry import arc_length, interpolate_polyline, project_to_polyline, wrap_angle
 
 DT = 0.1
 EGO_L, EGO_W = 4.8, 1.9
@@ -360,6 +361,45 @@ def test_progress_bent_route():
     prog, dev = M.progress(log)
     assert prog == pytest.approx(30.0 - 5.0)
     assert dev == pytest.approx(0.5)
+
+
+def test_chunked_route_projection_equals_unchunked():
+    """Few steps per chunk give project_to_polyline's numbers bit for bit (points independent)."""
+    xs = np.linspace(0.0, 200.0, 201)
+    route = np.stack([xs, 5.0 * np.sin(xs / 15.0)], -1)  # 200 segments
+    rs = arc_length(route)
+    pts = np.random.default_rng(3).uniform([-20.0, -10.0], [220.0, 10.0], (97, 2))
+    full = project_to_polyline(pts, route, rs)[0]
+    for pairs in (1, 7 * 200 + 3, 10**9):  # 1 point, 7 points, all at once per chunk
+        assert RM.project_chunked(pts, route, rs, pairs).tobytes() == full.tobytes()
+    line = np.array([[-100.0, 0.0], [0.0, 0.0], [1000.0, 0.0]])  # straight: s = x + 100
+    x = np.arange(50) * 3.0
+    s = RM.project_chunked(np.stack([x, np.full(50, 0.7)], -1), line, arc_length(line), 16)
+    assert np.allclose(s, x + 100.0, rtol=0, atol=1e-9)
+    assert RM.project_chunked(np.zeros((0, 2)), line, arc_length(line)).shape == (0,)
+
+
+def test_route_projection_stays_within_the_chunk_bound(monkeypatch):
+    """route_arc_length / route_distance never project more than ROUTE_CHUNK_PAIRS point x segment
+    pairs at once (flat memory in run length) and still give the direct computation's numbers."""
+    route = np.array([[0.0, 0.0], [20.0, 0.0], [20.0, 50.0], [60.0, 50.0]])  # 3 segments
+    t = np.linspace(0.0, 1.0, 41)[:, None]
+    xy = np.concatenate([[0.0, 1.0] + t * [20.0, 0.0], [19.0, 0.0] + t * [0.0, 50.0]])  # 82 steps
+    log = make_log(xy, ego_v=10.0, route_xy=route)
+    s_ref = project_to_polyline(xy, route, log.route_s)[0]
+    d_ref = np.linalg.norm(xy - interpolate_polyline(route, log.route_s, s_ref)[0], axis=-1)
+    sizes = []
+
+    def spy(points, poly, s=None):
+        sizes.append(len(points) * (len(poly) - 1))
+        return project_to_polyline(points, poly, s)
+
+    monkeypatch.setattr(RM, "project_to_polyline", spy)
+    monkeypatch.setattr(RM, "ROUTE_CHUNK_PAIRS", 10)  # 3 points (9 pairs) per chunk
+    assert M.route_arc_length(log).tobytes() == s_ref.tobytes()
+    assert M.route_distance(log).tobytes() == d_ref.tobytes()
+    assert max(sizes) == 9 and len(sizes) == 2 * 28
+    assert M.progress(log) == (float(s_ref[-1] - s_ref[0]), float(d_ref.max()))
 
 
 # ---- L2 with yaw --------------------------------------------------------------------------
