@@ -26,7 +26,7 @@ from pathlib import Path
 
 import numpy as np
 
-from cosim.closed_loop.drivable import outside_distance
+from cosim.closed_loop.drivable import network_drivable_area, outside_distance
 from cosim.closed_loop.ego import step as vehicle_step
 from cosim.closed_loop.ego import track
 from cosim.scenarios.events import EventEngine
@@ -82,6 +82,7 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
     net_map = load_net_map(str(files.net))
     edges = route_edges(sc.ego.route, files.meta, "field 'ego.route'")
     route = build_route(net_map, edges, sc.ego.start_lane)
+    drivable = network_drivable_area(str(files.net))  # built once per network and process
     run_dir = Path(run_dir) if run_dir else Path("results/cache/tmp")
     run_dir.mkdir(parents=True, exist_ok=True)
     demand = write_demand(sc, files.meta, run_dir / "demand.rou.xml", sc.ego.length_m, sc.ego.width_m,
@@ -142,7 +143,7 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
             events.update(t, ego, s_ego)
             signals = _signals_ahead(sim, route, s_ego, ego.length)
             offroad = outside_distance(box_corners(np.array([ego.x, ego.y]), np.array(ego.yaw), ego.length, ego.width),
-                                       net_map.seg_a, net_map.seg_b, net_map.seg_half_width)
+                                       drivable)
             driving = external and k >= expert_until_k
             if external and k == expert_until_k:  # recovery over: re-engage
                 sim.take_from_expert()

@@ -1,7 +1,8 @@
 """Read a SUMO network (sumolib) into the planner's MapContext and build the ego's Route.
 
 Only vehicle lanes count (sidewalks, crossings and walking areas are left out of ``lanes`` and
-of the drivable area); crossings become ``MapContext.crosswalks`` polygons.
+of the drivable area); crossings become ``MapContext.crosswalks`` polygons. The junction and
+walking-area shapes are kept for the drivable area (cosim/closed_loop/drivable.py).
 """
 from __future__ import annotations
 
@@ -24,15 +25,19 @@ def _is_vehicle_lane(lane) -> bool:
     return lane.allows("passenger")
 
 
+def _xy(shape) -> np.ndarray:
+    """(N, 2) [m] x, y of a sumolib shape (z dropped)."""
+    return np.array([p[:2] for p in shape], float).reshape(-1, 2)
+
+
 @dataclass(frozen=True)
 class NetMap:
-    """A loaded network: the sumolib object, the static MapContext and drivable-area segments."""
+    """A loaded network: the sumolib object, the static MapContext and the junction shapes."""
 
     net: object  # sumolib.net.Net
     context: MapContext
-    seg_a: np.ndarray  # (S, 2) [m] drivable lane-centerline segment starts
-    seg_b: np.ndarray  # (S, 2) [m] segment ends
-    seg_half_width: np.ndarray  # (S,) [m] half the lane width of each segment
+    junctions: tuple[np.ndarray, ...]  # (N, 2) [m] every junction's ``shape`` polygon
+    walkingareas: tuple[np.ndarray, ...]  # (N, 2) [m] walking-area polygons (sidewalk corners in junctions)
 
 
 @lru_cache(maxsize=8)
@@ -40,6 +45,7 @@ def load_net_map(net_file: str) -> NetMap:
     net = sumolib.net.readNet(str(net_file), withInternal=True, withPedestrianConnections=True)
     lanes: list[Lane] = []
     crosswalks: list[np.ndarray] = []
+    walkingareas: list[np.ndarray] = []
     for edge in net.getEdges(withInternal=True):
         func = edge.getFunction()
         if func == "crossing":
@@ -47,6 +53,7 @@ def load_net_map(net_file: str) -> NetMap:
                 crosswalks.append(lane_polygon(np.asarray(ln.getShape(), float), ln.getWidth()))
             continue
         if func == "walkingarea":
+            walkingareas.extend(_xy(ln.getShape()) for ln in edge.getLanes())
             continue
         veh_lanes = [ln for ln in edge.getLanes() if _is_vehicle_lane(ln)]
         for ln in veh_lanes:
@@ -72,13 +79,8 @@ def load_net_map(net_file: str) -> NetMap:
             ))
     ctx = MapContext(lanes=tuple(lanes), crosswalks=tuple(crosswalks),
                      lane_index={ln.id: i for i, ln in enumerate(lanes)})
-    seg_a, seg_b, hw = [], [], []
-    for ln in lanes:
-        seg_a.append(ln.centerline[:-1])
-        seg_b.append(ln.centerline[1:])
-        hw.append(np.full(len(ln.centerline) - 1, ln.width / 2.0))
-    return NetMap(net=net, context=ctx, seg_a=np.concatenate(seg_a), seg_b=np.concatenate(seg_b),
-                  seg_half_width=np.concatenate(hw))
+    junctions = tuple(_xy(node.getShape()) for node in net.getNodes())
+    return NetMap(net=net, context=ctx, junctions=junctions, walkingareas=tuple(walkingareas))
 
 
 def lane_polygon(shape: np.ndarray, width: float) -> np.ndarray:
