@@ -470,6 +470,10 @@ def compute_metrics(log: RunLog, expert: RunLog | None = None) -> dict:
     ttc, ttc_min = min_ttc(log)
     gap = lead_gap(log)
     gap_min = float(gap.min())
+    # ego box to pedestrian (kind 1) centres while the ego moves > 1 m/s (docs/metrics.md, crosswalks)
+    rel = np.maximum(np.abs(_to_ego_frame(log, log.agents_xy)) - np.array([log.ego_length, log.ego_width]) / 2.0, 0.0)
+    near = log.agents_valid & (log.agents_kind == 1) & (np.asarray(log.ego_v) > 1.0)[:, None]
+    ped_clear = float(np.where(near, np.hypot(rel[..., 0], rel[..., 1]), np.inf).min(initial=np.inf))
     tailgate = bool(gap_min < TAILGATE_GAP_M)
     offroad_max = float(np.max(log.offroad_m)) if np.size(log.offroad_m) else 0.0
     not_offroad = bool(offroad_max <= OFFROAD_THRESHOLD_M)
@@ -528,6 +532,7 @@ def compute_metrics(log: RunLog, expert: RunLog | None = None) -> dict:
         "ttc_within_bound": ttc_ok,
         "tailgate": tailgate,
         "min_gap_m": _f(gap_min),
+        "min_pedestrian_clearance_m": _f(ped_clear),
         # progress details
         "distance_m": distance_driven(log),
         "autonomous_distance_m": autonomous_distance(log),

@@ -73,7 +73,7 @@ def run_scenario(sc: Scenario, planner: str, options: dict, out_dir: Path, gui: 
     metrics = compute_metrics(out.log, out.log if planner == EXPERT else expert_log)
     record = {
         "scenario": sc.name, "planner": planner, "planner_options": options, "seed": sc.seed,
-        **metrics, **takeover_summary(out.takeovers, metrics),
+        **metrics, **out.crosswalk_yield, **takeover_summary(out.takeovers, metrics),
         "end_reason": out.end_reason, "steps": out.log.n_steps, "sumo_teleports": out.teleports, "events": out.events,
         "planner_info": out.planner_info, **_checkpoint_info(out.planner_info),
         "resolved_scenario": sc.model_dump(mode="json"), "versions": versions(),

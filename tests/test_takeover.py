@@ -132,6 +132,45 @@ def test_reset_forgets_timers():
     assert _drive(mon, [dict(e=ego(a=-6.0))] * 2) is None
 
 
+# a crosswalk across the road 4 m deep (x 10 .. 14) and a walker on it 3 m right of the ego's path,
+# walking toward it at 1.3 m/s (SUMO's jmCrossingGap convention: priority within 10 m)
+CROSSWALKS = (np.array([[10.0, -10.0], [14.0, -10.0], [14.0, 10.0], [10.0, 10.0]]),)
+
+
+def walker(y=-3.0, yaw=np.pi / 2, v=1.3) -> Agents:
+    out = Agents.empty(4)
+    xy, valid, kind = out.xy.copy(), out.valid.copy(), out.kind.copy()
+    xy[0], valid[0], kind[0] = (12.0, y), True, AgentKind.PEDESTRIAN
+    return Agents(ids=("ped0", "", "", ""), kind=kind, xy=xy, yaw=np.full(4, yaw), v=np.full(4, v), a=np.zeros(4),
+                  length=np.full(4, 0.215), width=np.full(4, 0.478), lane=np.full(4, -1, np.int32), lane_s=np.zeros(4),
+                  valid=valid)
+
+
+def _crossing(front_xs, v=12.0, ag=None):
+    return [dict(e=ego(v=v, x=fx - L / 2), ag=ag if ag is not None else walker(), crosswalks=CROSSWALKS) for fx in front_xs]
+
+
+def test_entering_an_occupied_crosswalk_is_taken_over_yielding_is_not():
+    mon = lambda **cfg: TakeoverMonitor(Takeover(**cfg), DT)
+    k, why = _drive(mon(), _crossing([8.8, 10.0]))
+    assert (k, why) == (1, "crosswalk_yield")
+    assert _drive(mon(crosswalk_yield=False), _crossing([8.8, 10.0])) is None  # the opt-out
+    assert _drive(mon(), _crossing([8.8, 10.0], ag=walker(y=3.0))) is None  # the walker is past the path
+    assert _drive(mon(), _crossing([9.0, 9.6, 9.8] + [9.8] * 30, v=0.0)) is None  # stopped before it
+    assert _drive(mon(), _crossing([9.8, 10.3, 10.4], v=0.6)) is None  # creeping onto it
+    assert _drive(mon(crosswalk_gap_m=2.5), _crossing([8.8, 10.0])) is None  # 3 m off: beyond a 2.5 m gap
+    m = mon()
+    m.check(snap(**_crossing([8.8])[0]))
+    assert "entered crosswalk 0 at 12.0 m/s with 1 pedestrian(s)" in m.check(snap(**_crossing([10.0])[0]))[1]
+
+
+def test_re_engaged_on_a_crosswalk_the_expert_entered_is_not_a_takeover():
+    mon = TakeoverMonitor(Takeover(), DT)
+    assert _drive(mon, _crossing([8.8])) is None
+    mon.reset()  # the expert drove onto the crosswalk meanwhile
+    assert _drive(mon, _crossing([11.0, 12.2])) is None
+
+
 # ---- closed loop (real SUMO) ------------------------------------------------------------------
 STRAIGHT = dict(
     name="takeover_test", network="straight", duration_s=16.0, step_s=0.1, seed=5, warmup_s=20.0,

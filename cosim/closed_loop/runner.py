@@ -36,6 +36,7 @@ from cosim.sumo.backend import EGO_ID, SumoSim, write_demand
 from cosim.sumo.convert import front_to_centre
 from cosim.sumo.mapping import build_route, load_net_map, route_edges
 from cosim.closed_loop.takeover import StepSnapshot, TakeoverMonitor
+from cosim.closed_loop.yielding import crosswalk_yield_record
 from driveirl.api import EgoState, Planner, PlannerInput, PlanResult, Signal
 from driveirl.geometry import box_corners, interpolate_polyline
 from driveirl.registry import make_planner
@@ -60,6 +61,7 @@ class RunOutput:
     teleports: int = 0  # SUMO teleports during the run (must stay 0: --time-to-teleport -1)
     wall_s: float = 0.0
     takeovers: list[dict] = field(default_factory=list)  # t_s, x_m, y_m, route_s_m, reason, detail, distance_since_last_m
+    crosswalk_yield: dict = field(default_factory=dict)  # failures to yield over the log (yielding.crosswalk_yield_record)
 
 
 def _signal_state(c: str) -> str:
@@ -80,9 +82,9 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
     wall0 = time.perf_counter()
     files = network_files(sc.network)
     net_map = load_net_map(str(files.net))
+    drivable = network_drivable_area(str(files.net))  # built once per network and process
     edges = route_edges(sc.ego.route, files.meta, "field 'ego.route'")
     route = build_route(net_map, edges, sc.ego.start_lane)
-    drivable = network_drivable_area(str(files.net))  # built once per network and process
     run_dir = Path(run_dir) if run_dir else Path("results/cache/tmp")
     run_dir.mkdir(parents=True, exist_ok=True)
     demand = write_demand(sc, files.meta, run_dir / "demand.rou.xml", sc.ego.length_m, sc.ego.width_m,
@@ -177,7 +179,8 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
                 why = monitor.check(StepSnapshot(
                     t=t, ego=ego, agents=sur.agents, route_s=s_ego, route_deviation_m=abs(lat), offroad_m=offroad,
                     signals=tuple(signals), at_route_end=s_ego > route.s[-1] - ROUTE_END_M - 20.0,
-                    plan_status=status or None, plan_ms=ms if status else None, planner_error=error))
+                    plan_status=status or None, plan_ms=ms if status else None, planner_error=error,
+                    crosswalks=ctx.crosswalks))
                 if why is not None:
                     takeovers.append({"t_s": round(t, 3), "x_m": round(ego.x, 2), "y_m": round(ego.y, 2),
                                       "route_s_m": round(s_ego, 2), "reason": why[0], "detail": why[1],
@@ -203,7 +206,8 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
             teleports += sim.tc.simulation.getStartingTeleportNumber()
         log = _to_log(rows, dt, ego, route, sim.names, sc.network)
     return RunOutput(log=log, end_reason=end_reason, events=events.records, plan_ms=plan_ms, planner_info=info,
-                     teleports=teleports, wall_s=time.perf_counter() - wall0, takeovers=takeovers)
+                     teleports=teleports, wall_s=time.perf_counter() - wall0, takeovers=takeovers,
+                     crosswalk_yield=crosswalk_yield_record(log, ctx.crosswalks))
 
 
 def _valid_plan(plan) -> bool:

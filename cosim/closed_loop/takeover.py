@@ -9,6 +9,11 @@ collision         the ego box overlaps a road user whose centre is ahead of the 
                   (the at-fault collision of cosim.metrics.collision_matrix)
 red_light         the ego's front passes a stop line by more than RED_LIGHT_TOLERANCE_M while its
                   last state, seen at most RED_LIGHT_MEMORY_S before, was red
+crosswalk_yield   the ego's front enters a crosswalk faster than crosswalk_creep_mps while a
+                  pedestrian has priority there: in the conflict zone (the front bumper's extent
+                  along the crossing, widened by crosswalk_margin_m) or walking toward the
+                  conflict point from within crosswalk_gap_m (SUMO's jmCrossingGap convention;
+                  cosim.closed_loop.yielding)
 ttc               the metrics' constant-velocity TTC (cosim.metrics.min_ttc) is below ttc_s
 gap               the bumper gap to the road user ahead in the ego's corridor
                   (cosim.metrics.lead_gap) is below min_gap_m while the ego moves (> 0.5 m/s)
@@ -30,6 +35,7 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from cosim.closed_loop.yielding import CrosswalkYield, YieldRule
 from cosim.metrics import collision_matrix, lead_gap, min_ttc
 from cosim.scenarios.schema import Takeover
 from driveirl.api import Agents, EgoState, Signal
@@ -56,6 +62,7 @@ class StepSnapshot:
     plan_status: str | None = None  # on planning steps: the PlanStatus value
     plan_ms: float | None = None  # on planning steps: the plan call's wall time [ms]
     planner_error: str | None = None  # the planner's exception, or "no plan"
+    crosswalks: tuple[np.ndarray, ...] = ()  # crosswalk polygons (K, 2) [m] (MapContext.crosswalks)
 
 
 @dataclass(frozen=True)
@@ -90,6 +97,8 @@ class TakeoverMonitor:
 
     def __init__(self, cfg: Takeover, dt: float):
         self.cfg, self.dt = cfg, dt
+        self._yield = CrosswalkYield(YieldRule(gap_m=cfg.crosswalk_gap_m, margin_m=cfg.crosswalk_margin_m,
+                                               creep_mps=cfg.crosswalk_creep_mps))
         self.reset()
 
     def reset(self) -> None:
@@ -97,6 +106,7 @@ class TakeoverMonitor:
         self._stall_s = 0.0
         self._brake_s = 0.0
         self._red: dict[str, tuple[float, float]] = {}  # tls id -> (stop line route_s, time last seen red)
+        self._yield.reset()  # a crosswalk the ego is already crossing counts as entered
 
     def check(self, s: StepSnapshot) -> tuple[str, str] | None:
         c = self.cfg
@@ -104,6 +114,7 @@ class TakeoverMonitor:
             return None
         front_s = s.route_s + s.ego.length / 2.0
         red = self._red_light(s, front_s)
+        cw = self._crosswalk(s) if c.crosswalk_yield else None
         view = StepView.of(s.ego, s.agents)
         gap = float(lead_gap(view)[0])
         self._update_timers(s, front_s, gap)
@@ -115,6 +126,8 @@ class TakeoverMonitor:
                 return "collision", f"with {s.agents.ids[int(np.argmax(front))]}"
         if c.red_light and red:
             return "red_light", red
+        if cw is not None:
+            return "crosswalk_yield", cw
         if c.ttc_s > 0:
             ttc = min_ttc(view)[1]
             if ttc < c.ttc_s:
@@ -141,6 +154,16 @@ class TakeoverMonitor:
         blocked = any(g.state in "ry" and -1.0 <= g.route_s - front_s <= c.stall_clear_m for g in s.signals)
         clear = gap > c.stall_clear_m and not blocked and not s.at_route_end
         self._stall_s = self._stall_s + self.dt if (s.ego.v < STALL_SPEED_MPS and clear) else 0.0
+
+    def _crosswalk(self, s: StepSnapshot) -> str | None:
+        """Detail of a failure to yield at a crosswalk this step, else None (updates the memory)."""
+        a, e = s.agents, s.ego
+        v = self._yield.step((e.x, e.y), e.yaw, e.v, e.length, e.width, a.kind, a.xy, a.yaw, a.v, a.valid,
+                             s.crosswalks)
+        if v is None:
+            return None
+        return (f"entered crosswalk {v.crosswalk} at {v.speed_mps:.1f} m/s with {v.pedestrians} pedestrian(s) "
+                f"having priority, nearest {v.clearance_m:.1f} m from the ego, {abs(v.along_m):.1f} m from its path")
 
     def _red_light(self, s: StepSnapshot, front_s: float) -> str | None:
         """Detail of a red stop line the front has just passed, else None (updates the memory)."""

@@ -29,8 +29,8 @@ ALPHA = 0.05  # one-sided significance level of the regression tests
 KM_PER_MILE = 1.609344
 DIGITS = 6  # significant digits of every float in summary.json
 WORST_N = 5  # worst runs listed per planner (unless the suite says otherwise)
-REASONS = ("planner_error", "collision", "red_light", "ttc", "gap", "offroad", "off_route", "hard_brake",
-           "stall", "no_safe_proposal", "planner_timeout")  # docs/takeover.md, in its rule order
+REASONS = ("planner_error", "collision", "red_light", "crosswalk_yield", "ttc", "gap", "offroad", "off_route",
+           "hard_brake", "stall", "no_safe_proposal", "planner_timeout")  # docs/takeover.md, in its rule order
 SCORES = ("safety", "comfort", "progress", "nuplan_score")  # mean over ok runs
 
 
