@@ -34,7 +34,8 @@ from pathlib import Path
 import numpy as np
 from pydantic import ValidationError
 
-from cosim.scenarios.schema import RecordConfig, format_validation_error, read_yaml
+from cosim.scenarios.schema import RecordConfig, format_validation_error
+from driveirl.yamlfile import read_yaml
 from cosim.scenarios.variation import resolve
 
 DEFAULT_OUT = Path("results/cache/demos/sumo_expert")

@@ -41,8 +41,9 @@ from typing import Callable, Iterable, Literal
 import yaml
 from pydantic import ValidationError
 
-from cosim.scenarios.schema import ScenarioError, Suite, deep_merge, format_validation_error, load_scenario, read_yaml
+from cosim.scenarios.schema import ScenarioError, Suite, deep_merge, format_validation_error, load_scenario
 from driveirl.registry import PlannerLoadError, make_planner
+from driveirl.yamlfile import read_yaml
 
 RESULTS = "results.jsonl"
 LOCK = "suite.lock"  # held (flock) by the process running the suite in this folder

@@ -8,10 +8,10 @@ from __future__ import annotations
 from pathlib import Path
 from typing import Annotated, Any, Literal, Union
 
-import yaml
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
 from cosim.scenarios.variation import VariationError, resolve, variant_rng
+from driveirl.yamlfile import read_yaml
 
 
 class ScenarioError(ValueError):
@@ -421,22 +421,6 @@ def parse_scenario(data: dict, source: str | Path = "<scenario>") -> Scenario:
         return Scenario.model_validate(data)
     except ValidationError as err:
         raise ScenarioError(format_validation_error(Path(source), err)) from None
-
-
-def read_yaml(path: Path, error: type[Exception]):
-    """The parsed YAML of ``path``; ``error`` (one line naming the file) when it is missing or bad."""
-    try:
-        return yaml.safe_load(path.read_text())
-    except FileNotFoundError:
-        raise error(f"{path}: file not found") from None
-    except IsADirectoryError:
-        raise error(f"{path}: is a folder, expected a YAML file") from None
-    except UnicodeDecodeError:
-        raise error(f"{path}: not a text file (expected UTF-8 YAML)") from None
-    except PermissionError:
-        raise error(f"{path}: cannot be read (permission denied)") from None
-    except yaml.YAMLError as err:
-        raise error(f"{path}: not valid YAML: {str(err).splitlines()[0]}") from None
 
 
 def load_scenario(path: str | Path, overrides: dict | None = None, variant: int | None = None,
