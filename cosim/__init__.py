@@ -10,6 +10,8 @@ metrics and the reports. The only package that imports SUMO (libsumo, traci, sum
   networks;
 - ``metrics`` (with ``route_metrics``, its route projections in bounded memory): the paper's and
   nuPlan's metrics as pure functions of a run log;
+- ``attribution``: who drove at each safety event (the planner or the takeover recovery) and
+  the road user it involved;
 - ``reports``: the per-run and suite reports (Markdown and self-contained HTML).
 
 Imports: anything in ``driveirl`` (through its ``api``, ``registry`` and the run log).

@@ -1,10 +1,10 @@
 """Per-run metrics: pure, vectorised functions of a :class:`~driveirl.runlog.RunLog` (no SUMO).
 
 Conventions: SI units, yaw [rad] counter-clockwise from +x, positions at box centres. "Ego
-frame" = origin at the ego box centre, +x along the ego yaw, +y to its left. Every check that
-is "at every step" runs over all logged steps, whoever drives (planner or SUMO expert during a
-takeover recovery); ``planner_mode_fraction`` in the output says how much of the run was the
-planner's.
+frame" = origin at the ego box centre, +x along the ego yaw, +y to its left. A collision counts
+for the driver under test only at the steps it drove; the takeover recovery's are
+``recovery_collision`` (cosim/attribution.py). Every other check that is "at every step" runs
+over all logged steps, whoever drives; ``planner_mode_fraction`` says how much was the planner's.
 
 Low-level signals
 -----------------
@@ -81,7 +81,7 @@ from scipy.signal import savgol_filter
 from driveirl.planning.ahead import clipped_x_range
 from driveirl.runlog import MODE_PLANNER, RunLog
 from driveirl.geometry import box_corners, boxes_overlap, projected_contact, wrap_angle
-from cosim.route_metrics import route_arc_length, route_distance  # noqa: F401 (public here too)
+from cosim.route_metrics import progress, route_arc_length, route_distance  # noqa: F401 (public here too)
 
 # ---- thresholds ---------------------------------------------------------------------------
 OFFROAD_THRESHOLD_M = 0.3  # [m] nuPlan drivable_area_compliance max_violation_threshold
@@ -164,6 +164,12 @@ def collision_matrix(log: RunLog) -> tuple[np.ndarray, np.ndarray]:
     return overlap, overlap & agents_ahead(log)
 
 
+def own_steps(log: RunLog, expert_run: bool) -> np.ndarray:
+    """(T,) bool: the steps the driver under test drove (every step of an expert run; in a planner
+    run the planner-mode steps, not the takeover recovery's)."""
+    return np.ones(log.n_steps, bool) if expert_run else np.asarray(log.ego_mode) == MODE_PLANNER
+
+
 class Collisions(NamedTuple):
     any_collision: bool  # any ego-agent box overlap at any step
     front_collision: bool  # any overlap with an agent whose centre is ahead of the ego
@@ -196,10 +202,33 @@ def min_ttc(
     projected boxes overlap or touch: 0 when they overlap now, inf when never within the horizon.
     Steps where the ego does not move, or where no agent is ahead, are inf.
     """
-    T, N = log.agents_valid.shape
+    T = log.agents_valid.shape[0]
     ttc = np.full(T, np.inf)
-    if T == 0 or N == 0:
+    ti, ni, first = _ttc_pairs(log, horizon_s, step_s, moving_speed_mps)
+    if ti.size == 0:
         return ttc, math.inf
+    np.minimum.at(ttc, ti, first)
+    return ttc, float(ttc.min())
+
+
+def min_ttc_pair(log: RunLog) -> tuple[int, int] | None:
+    """(step, agent slot) of the run's minimum TTC (:func:`min_ttc`; the first such pair), None
+    when there is no TTC event."""
+    ti, ni, first = _ttc_pairs(log)
+    if ti.size == 0 or not np.isfinite(first).any():
+        return None
+    p = int(np.argmin(first))
+    return int(ti[p]), int(ni[p])
+
+
+def _ttc_pairs(log: RunLog, horizon_s: float = TTC_HORIZON_S, step_s: float = TTC_STEP_S,
+               moving_speed_mps: float = TTC_MOVING_SPEED_MPS) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The candidate (step, agent) pairs of :func:`min_ttc` and each pair's first contact time [s]
+    (inf: none within the horizon)."""
+    T, N = log.agents_valid.shape
+    none = (np.zeros(0, int), np.zeros(0, int), np.zeros(0))
+    if T == 0 or N == 0:
+        return none
     n_k = int(math.floor(horizon_s / step_s + 1e-9)) + 1
     tk = np.arange(n_k) * step_s  # (K,)
     cand = agents_ahead(log) & (log.ego_v > moving_speed_mps)[:, None]  # (T, N)
@@ -214,7 +243,7 @@ def min_ttc(
     cand &= np.where(cand, dist, np.inf) <= reach
     ti, ni = np.nonzero(cand)  # candidate (step, agent) pairs, P of them
     if ti.size == 0:
-        return ttc, math.inf
+        return none
 
     first = np.full(ti.size, np.inf)
     chunk = max(1, _TTC_CHUNK_BOXES // n_k)
@@ -224,8 +253,7 @@ def min_ttc(
                                 log.agents_xy[t_, n_], log.agents_yaw[t_, n_], log.agents_v[t_, n_],
                                 log.agents_length[t_, n_], log.agents_width[t_, n_], tk)  # (P, K)
         first[p0 : p0 + chunk] = np.where(hit.any(-1), tk[np.argmax(hit, axis=-1)], np.inf)
-    np.minimum.at(ttc, ti, first)
-    return ttc, float(ttc.min())
+    return ti, ni, first
 
 
 def lead_gap(log: RunLog, kinds: tuple[int, ...] | None = None) -> np.ndarray:
@@ -318,20 +346,7 @@ def comfort_checks(signals: dict[str, np.ndarray]) -> dict[str, bool]:
 
 
 # ---- progress and route -------------------------------------------------------------------
-# route_arc_length, route_distance: cosim/route_metrics.py (chunked projections, flat memory)
-def progress(log: RunLog) -> tuple[float, float]:
-    """(route_progress [m], max_route_deviation [m]).
-
-    route_progress = s(last) - s(first), s the arc length of the ego centre's projection onto
-    the route centerline (negative when the ego went backwards). max_route_deviation = max over
-    steps of the Euclidean distance from the ego centre to the route polyline.
-    """
-    if log.n_steps == 0:
-        return 0.0, 0.0
-    s = route_arc_length(log)
-    return float(s[-1] - s[0]), float(route_distance(log, s=s).max())
-
-
+# progress, route_arc_length, route_distance: cosim/route_metrics.py (chunked projections, flat memory)
 def _step_lengths(log: RunLog) -> np.ndarray:
     """(T - 1,) [m] displacement of the ego centre over each step."""
     return np.linalg.norm(np.diff(np.asarray(log.ego_xy, float), axis=0), axis=1)
@@ -455,18 +470,21 @@ def _f(x) -> float | None:
     return x if math.isfinite(x) else None
 
 
-def compute_metrics(log: RunLog, expert: RunLog | None = None) -> dict:
+def compute_metrics(log: RunLog, expert: RunLog | None = None, expert_run: bool = False) -> dict:
     """All per-run metrics as a flat JSON-serialisable dict of float / bool / None.
 
     See the module docstring and docs/metrics.md for every definition. ``expert`` is the same
     scenario and seed driven by SUMO's expert; without it the L2 metrics and expert progress
-    are None and nuPlan's progress ratio is 1.
+    are None and nuPlan's progress ratio is 1. ``expert_run``: the log is SUMO's expert driving
+    as the driver under test (every step its own); otherwise a collision at a step in expert
+    mode is the takeover recovery's, never the planner's (cosim/attribution.py).
     """
     if log.n_steps == 0:
         raise ValueError("empty run log")
-    col = collisions(log)
     overlap, front = collision_matrix(log)
-    front_steps = np.flatnonzero(front.any(axis=1))
+    hit_steps, front_steps = np.flatnonzero(overlap.any(axis=1)), np.flatnonzero(front.any(axis=1))
+    own = own_steps(log, expert_run)
+    at_fault = bool(front.any(axis=1)[own].any())  # the driver under test's front collision
     ttc, ttc_min = min_ttc(log)
     gap = lead_gap(log)
     gap_min = float(gap.min())
@@ -487,7 +505,7 @@ def compute_metrics(log: RunLog, expert: RunLog | None = None) -> dict:
     prog_ok = route_prog > MIN_ROUTE_PROGRESS_M
     dev_ok = route_dev <= MAX_ROUTE_DEVIATION_M
 
-    safety = float(np.mean([not col.front_collision, not_offroad, ttc_ok, not tailgate]))
+    safety = float(np.mean([not at_fault, not_offroad, ttc_ok, not tailgate]))
     comfort = float(np.mean(list(checks.values())))
     progress_score = float(np.mean([prog_ok, dev_ok]))
 
@@ -500,7 +518,7 @@ def compute_metrics(log: RunLog, expert: RunLog | None = None) -> dict:
         l2m = l2(log, expert)
 
     ratio = progress_ratio(route_prog, expert_prog)
-    m_coll = 0.0 if col.front_collision else 1.0
+    m_coll = 0.0 if at_fault else 1.0
     m_area = 1.0 if not_offroad else 0.0
     m_dir = driving_direction_compliance(log)
     m_prog = 1.0 if ratio >= MIN_PROGRESS_RATIO else 0.0
@@ -519,13 +537,12 @@ def compute_metrics(log: RunLog, expert: RunLog | None = None) -> dict:
         "l2_yaw_m": l2y,
         "l2_m": l2m,
         # safety details
-        "collision": bool(col.front_collision),
-        "any_collision": bool(col.any_collision),
-        "first_collision_t_s": None if col.first_step is None else float(log.t[col.first_step]) - t0,
+        "collision": at_fault,
+        # a front collision while SUMO's expert drove a takeover recovery: kept apart from the planner's
+        "recovery_collision": bool(front.any(axis=1)[~own].any()),
+        "any_collision": bool(hit_steps.size),
+        "first_collision_t_s": float(log.t[hit_steps[0]]) - t0 if hit_steps.size else None,
         "first_front_collision_t_s": float(log.t[front_steps[0]]) - t0 if front_steps.size else None,
-        # SUMO's expert drove then (an expert run, or a takeover recovery), not the planner
-        "first_front_collision_by_expert": (bool(int(log.ego_mode[front_steps[0]]) != MODE_PLANNER)
-                                            if front_steps.size else None),
         "offroad": not not_offroad,
         "offroad_max_m": offroad_max,
         "min_ttc_s": _f(ttc_min),

@@ -44,3 +44,16 @@ def route_distance(log: RunLog, xy: np.ndarray | None = None, s: np.ndarray | No
     s = route_arc_length(log, xy) if s is None else s
     foot, _ = interpolate_polyline(np.asarray(log.route_xy, float), np.asarray(log.route_s, float), s)
     return np.linalg.norm(xy - foot, axis=-1)
+
+
+def progress(log: RunLog) -> tuple[float, float]:
+    """(route_progress [m], max_route_deviation [m]).
+
+    route_progress = s(last) - s(first), s the arc length of the ego centre's projection onto
+    the route centerline (negative when the ego went backwards). max_route_deviation = max over
+    steps of the Euclidean distance from the ego centre to the route polyline.
+    """
+    if log.n_steps == 0:
+        return 0.0, 0.0
+    s = route_arc_length(log)
+    return float(s[-1] - s[0]), float(route_distance(log, s=s).max())

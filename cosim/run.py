@@ -19,6 +19,7 @@ from pathlib import Path
 import numpy as np
 
 from cosim.reports.document import fmt
+from cosim.attribution import safety_events
 from cosim.metrics import compute_metrics
 from cosim.reports.run_report import write_report
 from cosim.closed_loop.runner import EXPERT, RunOutput, expert_reference, simulate
@@ -70,10 +71,11 @@ def run_scenario(sc: Scenario, planner: str, options: dict, out_dir: Path, gui: 
             expert_log.save(out_dir / "expert_log.npz")
     out: RunOutput = simulate(sc, planner, options, run_dir=out_dir, gui=gui, reference=expert_log, built=built)
     # the expert is its own reference: L2 0 and progress ratio 1, as in the paper's Table 3
-    metrics = compute_metrics(out.log, out.log if planner == EXPERT else expert_log)
+    metrics = compute_metrics(out.log, out.log if planner == EXPERT else expert_log, expert_run=planner == EXPERT)
     record = {
         "scenario": sc.name, "planner": planner, "planner_options": options, "seed": sc.seed,
-        **metrics, **out.crosswalk_yield, **takeover_summary(out.takeovers, metrics),
+        **metrics, **safety_events(out.log, planner == EXPERT), **out.crosswalk_yield,
+        **takeover_summary(out.takeovers, metrics),
         "end_reason": out.end_reason, "steps": out.log.n_steps, "sumo_teleports": out.teleports, "events": out.events,
         "planner_info": out.planner_info, **_checkpoint_info(out.planner_info),
         "resolved_scenario": sc.model_dump(mode="json"), "versions": versions(),

@@ -8,6 +8,7 @@ import numpy as np
 import pytest
 
 from cosim import metrics as M
+from cosim.attribution import safety_events
 from cosim import route_metrics as RM
 from driveirl.runlog import MODE_EXPERT, MODE_PLANNER, RunLog
 from driveirl.geometry import arc_length, interpolate_polyline, project_to_polyline, wrap_angle
@@ -161,18 +162,47 @@ def test_front_collision():
     assert m["min_ttc_s"] == 0.0  # overlapping while moving -> TTC 0
 
 
-def test_first_front_collision_by_expert_says_who_drove_then():
+def test_a_collision_in_takeover_recovery_is_the_recovery_drivers_not_the_planners():
     # the agent 4 m ahead overlaps from step 3 on; the planner drives steps 0-1, SUMO's expert 2-5
     T = 6
     ax = np.array([20.0, 12.0, 8.0, 4.0, 4.0, 4.0])
-    log = make_log(np.zeros((T, 2)), ego_v=1.0, agents_xy=np.stack([ax, np.zeros(T)], 1)[:, None, :])
-    assert M.compute_metrics(log)["first_front_collision_by_expert"] is False
+    log = make_log(np.zeros((T, 2)), ego_v=1.0, agents_xy=np.stack([ax, np.zeros(T)], 1)[:, None, :],
+                   agents_v=2.5, agents_kind=2)
+    m = M.compute_metrics(log)  # the planner drove throughout: its collision
+    planner_safety = m["safety"]
+    assert m["collision"] and not m["recovery_collision"] and m["nuplan_no_at_fault_collision"] == 0.0
+    assert safety_events(log)["collision_events"] == [{"t_s": pytest.approx(0.3), "driver": "planner", "ego_speed_mps": 1.0,
+                                                       "agent": "veh0", "kind": "cyclist", "agent_speed_mps": 2.5, "front": True}]
     mode = np.full(T, MODE_PLANNER, np.int8)
     mode[2:] = MODE_EXPERT
-    m = M.compute_metrics(dataclasses.replace(log, ego_mode=mode))
-    assert m["collision"] and m["first_front_collision_t_s"] == pytest.approx(0.3)
-    assert m["first_front_collision_by_expert"] is True
-    assert M.compute_metrics(make_log(np.zeros((T, 2)), ego_v=1.0))["first_front_collision_by_expert"] is None
+    recovered = dataclasses.replace(log, ego_mode=mode)
+    m = M.compute_metrics(recovered)
+    assert not m["collision"] and m["recovery_collision"] and m["first_front_collision_t_s"] == pytest.approx(0.3)
+    # Safety's collision check passes (the TTC and gap checks still see every step: issue 18, item 1)
+    assert m["safety"] == pytest.approx(planner_safety + 0.25)
+    assert m["nuplan_no_at_fault_collision"] == 1.0 and safety_events(recovered)["collision_events"][0]["driver"] == "recovery"
+    # an expert run: every step is the driver under test's
+    expert = dataclasses.replace(log, ego_mode=np.full(T, MODE_EXPERT, np.int8))
+    m = M.compute_metrics(expert, expert_run=True)
+    assert m["collision"] and not m["recovery_collision"]
+    assert safety_events(expert, expert_run=True)["collision_events"][0]["driver"] == "expert"
+    assert safety_events(make_log(np.zeros((T, 2)), ego_v=1.0))["collision_events"] == []
+
+
+def test_collision_events_one_per_contact_and_the_closest_ttc_named():
+    # veh0 touches at steps 1-2, leaves, touches again at step 4; veh1 (a walker) never touches
+    T = 6
+    ax = np.array([20.0, 4.0, 4.0, 20.0, 4.0, 4.0])
+    a0 = np.stack([ax, np.zeros(T)], 1)
+    a1 = np.tile([[30.0, 0.0]], (T, 1))
+    log = make_log(np.zeros((T, 2)), ego_v=1.0, agents_xy=np.stack([a0, a1], 1), agents_kind=[0, 1])
+    m = safety_events(log)
+    assert [(e["t_s"], e["agent"]) for e in m["collision_events"]] == [(pytest.approx(0.1), "veh0"),
+                                                                      (pytest.approx(0.4), "veh0")]
+    assert m["collision_count"] == 2
+    ev = m["min_ttc_event"]
+    assert ev["ttc_s"] == 0.0 and ev["agent"] == "veh0" and ev["kind"] == "vehicle" and ev["t_s"] == pytest.approx(0.1)
+    assert safety_events(make_log(np.zeros((T, 2)), ego_v=1.0))["min_ttc_event"] is None
 
 
 def test_rear_collision_is_not_front():

@@ -59,16 +59,17 @@ def test_poisson_ci_known_values():
         S.poisson_ci(-1, 1.0)
 
 
-def test_collisions_in_takeover_recovery_are_counted_and_shown():
-    crash = rec("idm", "cut_in", 0, takeovers=["ttc"], collision=True)
-    crash["metrics"]["first_front_collision_by_expert"] = True  # SUMO's expert, after the takeover
+def test_recovery_collisions_are_counted_and_shown_apart_from_the_planners():
+    crash = rec("idm", "cut_in", 0, takeovers=["ttc"])
+    crash["metrics"]["recovery_collision"] = True  # SUMO's expert, after the takeover
     own = rec("idm", "cut_in", 1, collision=True)
-    own["metrics"]["first_front_collision_by_expert"] = False
     s = S.summarize([crash, own, rec("idm", "cut_in", 2)])
     g = s["planners"]["idm"]
-    assert g["collisions"] == 2 and g["collisions_in_recovery"] == 1
-    assert R._score_cells(g)[0].endswith("; 1 of 2 in takeover recovery")
-    assert S.summarize([own])["planners"]["idm"]["collisions_in_recovery"] == 0
+    assert g["collisions"] == 1 and g["recovery_collisions"] == 1
+    assert g["collision_rate"]["value"] == pytest.approx(1 / 3) and g["recovery_collision_rate"]["value"] == pytest.approx(1 / 3)
+    cells = R._score_cells(g)
+    assert cells[0].startswith("33.3% [") and cells[1].startswith("33.3% [")
+    assert S.summarize([own])["planners"]["idm"]["recovery_collisions"] == 0
 
 
 def test_binomial_ci_known_values():

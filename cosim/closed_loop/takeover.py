@@ -36,9 +36,9 @@ from dataclasses import dataclass
 import numpy as np
 
 from cosim.closed_loop.yielding import CrosswalkYield, YieldRule
-from cosim.metrics import collision_matrix, lead_gap, min_ttc
+from cosim.metrics import collision_matrix, lead_gap, min_ttc, min_ttc_pair
 from cosim.scenarios.schema import Takeover
-from driveirl.api import Agents, EgoState, Signal
+from driveirl.api import AgentKind, Agents, EgoState, Signal
 
 RED_LIGHT_TOLERANCE_M = 1.0  # [m] front over a red stop line before it counts (creeping over is not running it)
 RED_LIGHT_MEMORY_S = 2.0  # [s] a red line passed this long after last being seen red still counts
@@ -92,6 +92,11 @@ class StepView:
             agents_valid=agents.valid[None], agents_kind=agents.kind[None])
 
 
+def _who(agents: Agents, n: int) -> str:
+    """The road user in slot n, named: SUMO id, kind and speed."""
+    return f"{agents.ids[n]} ({AgentKind(int(agents.kind[n])).name.lower()}, {float(agents.v[n]):.1f} m/s)"
+
+
 class TakeoverMonitor:
     """``check`` once per planner-driven step; returns (reason, detail) when the driver takes over."""
 
@@ -123,7 +128,7 @@ class TakeoverMonitor:
         if c.collision:
             front = collision_matrix(view)[1][0]
             if front.any():
-                return "collision", f"with {s.agents.ids[int(np.argmax(front))]}"
+                return "collision", f"with {_who(s.agents, int(np.argmax(front)))}"
         if c.red_light and red:
             return "red_light", red
         if cw is not None:
@@ -131,7 +136,9 @@ class TakeoverMonitor:
         if c.ttc_s > 0:
             ttc = min_ttc(view)[1]
             if ttc < c.ttc_s:
-                return "ttc", f"TTC {ttc:.1f} s < {c.ttc_s:g} s at {s.ego.v:.1f} m/s"
+                pair = min_ttc_pair(view)
+                who = f" with {_who(s.agents, pair[1])}" if pair is not None else ""
+                return "ttc", f"TTC {ttc:.1f} s < {c.ttc_s:g} s at {s.ego.v:.1f} m/s{who}"
         if c.min_gap_m > 0 and s.ego.v > GAP_MOVING_SPEED_MPS and gap < c.min_gap_m:
             return "gap", f"gap {gap:.2f} m < {c.min_gap_m:g} m at {s.ego.v:.1f} m/s"
         if c.max_offroad_m > 0 and s.offroad_m > c.max_offroad_m:

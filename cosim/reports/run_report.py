@@ -59,7 +59,7 @@ TTC_PLOT_TOP_S = TTC_HORIZON_S + 0.5  # [s] inf TTC (no event within the horizon
 FILES = {"markdown": "report.md", "html": "report.html", "timeseries": "timeseries.png",
          "topdown": "topdown.png", "replay": "replay.gif"}
 
-METRIC_KEYS = ("safety", "comfort", "progress", "l2_yaw_m", "collision", "tailgate", "min_ttc_s", "nuplan_score",
+METRIC_KEYS = ("safety", "comfort", "progress", "l2_yaw_m", "collision", "recovery_collision", "tailgate", "min_ttc_s", "nuplan_score",
                "distance_m", "autonomous_distance_m", "autonomous_fraction", "takeover_count", "end_reason")
 
 
@@ -426,6 +426,17 @@ def _blocks(record: dict, log: RunLog, focus: int, why: str, replay: bool) -> li
         out.append(("table", header,
                     [(str(n + 1), fmt(tk.get("t_s")), _xy(tk), fmt(tk.get("route_s_m")), fmt(tk.get("reason")),
                       fmt(tk.get("detail")), fmt(tk.get("distance_since_last_m"))) for n, tk in enumerate(takeovers)]))
+    else:
+        out.append(("p", "none"))
+    out.append(("h2", "Collisions and the closest TTC"))
+    named = [dict(e, what="collision" + (" (front)" if e.get("front") else " (rear or side)"))
+             for e in record.get("collision_events") or []]
+    if record.get("min_ttc_event"):
+        named.append(dict(record["min_ttc_event"], what=f"min TTC {fmt(record['min_ttc_event'].get('ttc_s'))} s"))
+    if named:  # who drove: the planner, or SUMO's expert in a takeover recovery (kept apart)
+        out.append(("table", ("t [s]", "event", "driver", "ego speed [m/s]", "road user", "kind", "its speed [m/s]"),
+                    [(fmt(e.get("t_s")), e["what"], fmt(e.get("driver")), fmt(e.get("ego_speed_mps")),
+                      fmt(e.get("agent")), fmt(e.get("kind")), fmt(e.get("agent_speed_mps"))) for e in named]))
     else:
         out.append(("p", "none"))
     out.append(("h2", "Events"))

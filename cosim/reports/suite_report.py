@@ -69,7 +69,8 @@ def _reasons_text(r: dict) -> str:
 
 TAKEOVER_HEAD = ["runs", "ok", "errors", "km", "autonomous km", "autonomous", "takeovers",
                  "per 100 km [95% CI]", "km per takeover [95% CI]", "miles per takeover [95% CI]"]
-SCORE_HEAD = ["collision rate [95% CI]", "tailgate rate", "safety", "comfort", "progress", "L2 yaw [m]", "nuPlan"]
+SCORE_HEAD = ["collision rate [95% CI]", "recovery collision rate [95% CI]", "tailgate rate", "safety", "comfort", "progress",
+              "L2 yaw [m]", "nuPlan"]
 
 
 def _takeover_cells(g: dict) -> list:
@@ -80,9 +81,7 @@ def _takeover_cells(g: dict) -> list:
 
 
 def _score_cells(g: dict) -> list:
-    rec = g.get("collisions_in_recovery") or 0
-    coll = _pct(g["collision_rate"]) + (f"; {rec} of {g['collisions']} in takeover recovery" if rec else "")
-    return [coll, _pct0(g["tailgate_rate"]), _f(g["mean_safety"]),
+    return [_pct(g["collision_rate"]), _pct(g.get("recovery_collision_rate")), _pct0(g["tailgate_rate"]), _f(g["mean_safety"]),
             _f(g["mean_comfort"]), _f(g["mean_progress"]), _f(g["mean_l2_yaw_m"]), _f(g["mean_nuplan_score"])]
 
 

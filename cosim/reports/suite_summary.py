@@ -196,10 +196,8 @@ def _group(recs: list[dict]) -> dict:
     for r in ok:
         for name, c in _reasons_of(r).items():
             reasons[name] = reasons.get(name, 0) + c
-    coll = sum(bool(m.get("collision")) for m in ms)
-    # of those, the runs whose first front collision came while SUMO's expert drove a takeover recovery
-    coll_rec = sum(bool(r["metrics"].get("collision")) and _takeover_count(r) > 0
-                   and bool(r["metrics"].get("first_front_collision_by_expert")) for r in ok)
+    coll = sum(bool(m.get("collision")) for m in ms)  # the driver under test's, while it drove
+    rec = sum(bool(m.get("recovery_collision")) for m in ms)  # SUMO's expert in a takeover recovery: apart
     tail = sum(bool(m.get("tailgate")) for m in ms)
     l2 = [m.get("l2_yaw_m") for m in ms if m.get("l2_yaw_m") is not None]
     out = {
@@ -210,7 +208,8 @@ def _group(recs: list[dict]) -> dict:
         "takeovers": k, "takeover_reasons": dict(sorted(reasons.items())),
         "runs_with_takeover": sum(_takeover_count(r) > 0 for r in ok),
         **_rate_block(k, auto),
-        "collisions": coll, "collision_rate": _share(coll, len(ok)), "collisions_in_recovery": coll_rec,
+        "collisions": coll, "collision_rate": _share(coll, len(ok)),
+        "recovery_collisions": rec, "recovery_collision_rate": _share(rec, len(ok)),
         "tailgates": tail, "tailgate_rate": _share(tail, len(ok)),
         **{f"mean_{s}": _mean([m.get(s) for m in ms]) for s in SCORES},
         "mean_l2_yaw_m": _mean(l2), "l2_yaw_runs": len(l2),
