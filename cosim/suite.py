@@ -144,7 +144,8 @@ def run_task(task: dict) -> dict:
         metrics["takeover_reasons"] = rec.get("takeover_reasons", {})
         crashes = [t for t in rec.get("takeovers", []) if t["reason"] == "planner_error"]
         # a planner exception is a bug to fix, not driving: the run is an error (its metrics kept)
-        error = f"planner raised {len(crashes)} time(s), first at {crashes[0]['t_s']} s: {crashes[0]['detail']}"[:500] if crashes else None
+        # the detail says what happened: the exception, or "the planner returned no usable trajectory"
+        error = f"planner error {len(crashes)} time(s), first at {crashes[0]['t_s']} s: {crashes[0]['detail']}"[:500] if crashes else None
         return dict(base, status="error" if crashes else "ok", error=error, seed=sc.seed,
                     **({"error_kind": "planner"} if crashes else {}),
                     sim_s=round(rec["steps"] * sc.step_s, 3), metrics=metrics, takeovers=rec.get("takeovers", []),
@@ -154,7 +155,8 @@ def run_task(task: dict) -> dict:
         return dict(base, status="error", error=msg, error_kind="run", wall_s=round(time.perf_counter() - t0, 3))
 
 
-# error_kind of an error record: 'planner' (the planner raised: a result, kept on --resume), 'run'
+# error_kind of an error record: 'planner' (the planner raised or returned no usable trajectory:
+# a result, kept on --resume), 'run'
 # (the harness or SUMO raised inside the run: deterministic, kept), 'infrastructure' (the worker
 # died or the run timed out: redone by --resume)
 INFRASTRUCTURE = "infrastructure"

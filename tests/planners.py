@@ -39,6 +39,19 @@ class Broken:
         raise RuntimeError("planner exploded")
 
 
+class NaNPath(ConstantSpeedPlanner):
+    """Returns its constant-speed plan with NaN coordinates (not an exception: no usable trajectory)."""
+
+    name = "nan_path"
+
+    def plan(self, inp: PlannerInput) -> PlanResult:
+        import dataclasses
+
+        res = super().plan(inp)
+        traj = res.trajectory
+        return dataclasses.replace(res, trajectory=dataclasses.replace(traj, x=np.full_like(traj.x, np.nan)))
+
+
 class Sleepy(ConstantSpeedPlanner):
     """Hangs on its first plan call (the suite's run timeout must end it)."""
 

@@ -103,6 +103,16 @@ def test_a_raising_planner_is_taken_over_and_the_expert_drives():
     assert (out.log.ego_mode == 1).all() and out.log.ego_v[-1] > 5.0  # the expert kept driving
 
 
+def test_a_planner_returning_nan_is_taken_over_as_no_usable_trajectory():
+    """Not an exception: the takeover says what happened, and the expert's driving is not the planner's."""
+    out = simulate(parse_scenario(dict(STRAIGHT, duration_s=5.0, takeover=dict(recovery_s=3.0))), "tests.planners:NaNPath", {})
+    assert [t["reason"] for t in out.takeovers] == ["planner_error", "planner_error"]
+    assert out.takeovers[0]["detail"] == "the planner returned no usable trajectory"
+    from cosim.metrics import compute_metrics
+
+    assert compute_metrics(out.log)["autonomous_distance_m"] == 0.0
+
+
 def test_socket_traci_matches_libsumo():
     """The --gui path (socket TraCI) drives the same closed loop as embedded libsumo."""
     sc = parse_scenario(dict(STRAIGHT, duration_s=6.0))

@@ -112,7 +112,7 @@ def test_error_kinds_and_worker_deaths():
     assert not is_retried({"status": "error", "error_kind": "planner"}) and not is_retried({"status": "ok"})
     # records written before error kinds existed are told by their message
     assert is_retried({"status": "error", "error": "timed out after 15 s"})
-    assert not is_retried({"status": "error", "error": "planner raised 1 time(s), first at 5.0 s: x"})
+    assert not is_retried({"status": "error", "error": "planner error 1 time(s), first at 5.0 s: x"})
 
 
 @pytest.mark.parametrize("text, where", [
