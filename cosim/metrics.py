@@ -165,9 +165,14 @@ def collision_matrix(log: RunLog) -> tuple[np.ndarray, np.ndarray]:
 
 
 def own_steps(log: RunLog, expert_run: bool) -> np.ndarray:
-    """(T,) bool: the steps the driver under test drove (every step of an expert run; in a planner
-    run the planner-mode steps, not the takeover recovery's)."""
-    return np.ones(log.n_steps, bool) if expert_run else np.asarray(log.ego_mode) == MODE_PLANNER
+    """(T,) bool: the steps the driver under test drove into (every step of an expert run). A
+    step's state is the result of the step before, so it is the planner's when the step before
+    was in planner mode: the step a takeover fires at (logged in expert mode) is the planner's,
+    the first one after a recovery the recovery's."""
+    if expert_run:
+        return np.ones(log.n_steps, bool)
+    mode = np.asarray(log.ego_mode)
+    return np.concatenate([mode[:1], mode[:-1]]) == MODE_PLANNER
 
 
 class Collisions(NamedTuple):

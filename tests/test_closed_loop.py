@@ -54,10 +54,16 @@ def test_follower_brakes_when_the_ego_brakes():
 
 def test_constant_speed_into_a_braking_lead_collides():
     d = dict(STRAIGHT, events=_lead_brakes(gap_m=15.0, at_s=2.0, decel=6.0))
+    out = simulate(parse_scenario(dict(d, takeover=dict(enabled=False))), "constant_speed", {})
+    m = compute_metrics(out.log, None)
+    assert m["collision"] and not m["recovery_collision"] and m["safety"] < 1.0
+    assert out.teleports == 0  # SUMO saw the overlap but never teleported anyone
+    # with the safety driver: a TTC takeover at 3.5 s, and SUMO's expert cannot stop in time (4.9 s):
+    # the recovery's collision, shown apart, not the planner's
     out = simulate(parse_scenario(d), "constant_speed", {})
     m = compute_metrics(out.log, None)
-    assert m["collision"] and m["safety"] < 1.0
-    assert out.teleports == 0  # SUMO saw the overlap but never teleported anyone
+    assert [t["reason"] for t in out.takeovers] == ["ttc"] and "with actor_lead (vehicle" in out.takeovers[0]["detail"]
+    assert m["recovery_collision"] and not m["collision"]
 
 
 def test_hard_brake_reaches_the_requested_deceleration():
