@@ -156,9 +156,8 @@ def run_task(task: dict) -> dict:
 
 
 # error_kind of an error record: 'planner' (the planner raised or returned no usable trajectory:
-# a result, kept on --resume), 'run'
-# (the harness or SUMO raised inside the run: deterministic, kept), 'infrastructure' (the worker
-# died or the run timed out: redone by --resume)
+# a result, kept on --resume), 'run' (the harness or SUMO raised inside the run: deterministic,
+# kept), 'infrastructure' (the worker died or the run timed out: redone by --resume)
 INFRASTRUCTURE = "infrastructure"
 
 
