@@ -110,7 +110,9 @@ def _cmd_bench_suite(args) -> int:
 
 def suite_table(summary: dict) -> str:
     rows = [("planner", "runs", "errors", "km", "takeovers", "per 100 km", "collision rate", "nuPlan")]
-    for name, g in sorted(summary.get("planners", {}).items()):
+    planners = summary.get("planners", {})
+    for name in summary.get("ranking") or sorted(planners):  # safest first (takeover rate, then collisions)
+        g = planners[name]
         rows.append((name, str(g.get("runs")), str(g.get("error_runs")), f"{g.get('autonomous_km') or 0:.2f}",
                      str(g.get("takeovers")), _num((g.get("takeovers_per_100km") or {}).get("value")),
                      _num((g.get("collision_rate") or {}).get("value")), _num(g.get("mean_nuplan_score"))))

@@ -532,6 +532,9 @@ def compute_metrics(log: RunLog, expert: RunLog | None = None, expert_run: bool 
     weighted = (w["progress"] * ratio + w["ttc"] * float(ttc_ok) + w["speed_limit"] * speed
                 + w["comfort"] * float(comfortable)) / sum(w.values())
     nuplan = m_coll * m_area * m_dir * m_prog * weighted
+    drove = expert_run or bool(np.any(np.asarray(log.ego_mode) == MODE_PLANNER))
+    if not drove:  # SUMO's expert drove every step: nothing here is the planner's (docs/metrics.md)
+        safety = comfort = progress_score = nuplan = 0.0
 
     t0 = float(log.t[0])
     out = {
@@ -558,6 +561,7 @@ def compute_metrics(log: RunLog, expert: RunLog | None = None, expert_run: bool 
         # progress details
         "distance_m": distance_driven(log),
         "autonomous_distance_m": autonomous_distance(log),
+        "planner_drove": drove,
         "route_progress_m": route_prog,
         "max_route_deviation_m": route_dev,
         "progress_made": bool(prog_ok),

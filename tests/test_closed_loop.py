@@ -116,7 +116,8 @@ def test_a_planner_returning_nan_is_taken_over_as_no_usable_trajectory():
     assert out.takeovers[0]["detail"] == "the planner returned no usable trajectory"
     from cosim.metrics import compute_metrics
 
-    assert compute_metrics(out.log)["autonomous_distance_m"] == 0.0
+    m = compute_metrics(out.log)
+    assert m["autonomous_distance_m"] == 0.0 and not m["planner_drove"] and m["nuplan_score"] == 0.0
 
 
 def test_socket_traci_matches_libsumo():

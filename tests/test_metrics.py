@@ -189,6 +189,17 @@ def test_a_collision_in_takeover_recovery_is_the_recovery_drivers_not_the_planne
     assert safety_events(make_log(np.zeros((T, 2)), ego_v=1.0))["collision_events"] == []
 
 
+def test_a_run_the_planner_never_drove_scores_zero_and_is_flagged():
+    """SUMO's expert drove every step (a planner that only timed out or returned nothing): none
+    of the driving is the planner's, whatever it looked like."""
+    log = make_log(straight(40, v=10.0), ego_v=10.0)
+    assert M.compute_metrics(log)["planner_drove"] and M.compute_metrics(log)["nuplan_score"] > 0.9
+    expert_only = dataclasses.replace(log, ego_mode=np.full(40, MODE_EXPERT, np.int8))
+    m = M.compute_metrics(expert_only)
+    assert not m["planner_drove"] and (m["safety"], m["comfort"], m["progress"], m["nuplan_score"]) == (0, 0, 0, 0)
+    assert M.compute_metrics(expert_only, expert_run=True)["nuplan_score"] > 0.9  # the expert's own run
+
+
 def test_collision_events_one_per_contact_and_the_closest_ttc_named():
     # veh0 touches at steps 1-2, leaves, touches again at step 4; veh1 (a walker) never touches
     T = 6

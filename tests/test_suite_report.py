@@ -59,6 +59,19 @@ def test_poisson_ci_known_values():
         S.poisson_ci(-1, 1.0)
 
 
+def test_planners_rank_by_takeover_rate_first_and_one_that_never_drove_last(tmp_path):
+    never = rec("sleepy", "cut_in", 0, auto_km=0.0, takeovers=["planner_timeout"] * 6, nuplan=0.0)
+    calm = rec("calm", "cut_in", 0, takeovers=["ttc"], nuplan=0.5)   # 1 per 8 km
+    bold = rec("bold", "cut_in", 0, takeovers=[], collision=True, nuplan=0.99)  # no takeover, a collision
+    safe = rec("safe", "cut_in", 0, takeovers=[], nuplan=0.6)
+    s = S.summarize([never, calm, bold, safe])
+    assert s["ranking"] == ["safe", "bold", "calm", "sleepy"]
+    md = R.write_suite_report(tmp_path, [never, calm, bold, safe], s)["markdown"].read_text()
+    table = md.split("Per planner: takeovers")[1].split("Per planner: safety")[0]
+    rows = [line.split("|")[1].strip() for line in table.splitlines() if line.startswith("| ") and "planner" not in line]
+    assert rows == ["safe", "bold", "calm", "sleepy"]
+
+
 def test_recovery_collisions_are_counted_and_shown_apart_from_the_planners():
     crash = rec("idm", "cut_in", 0, takeovers=["ttc"])
     crash["metrics"]["recovery_collision"] = True  # SUMO's expert, after the takeover

@@ -121,10 +121,11 @@ def _blocks(summary: dict, has_report) -> list[tuple]:
         else:
             blocks.append(("p", "None: no takeover or collision rate rose significantly (one-sided p < 0.05) "
                                 "against the previous report."))
-    blocks += [("h2", "Per planner: takeovers"),
-               ("table", ["planner"] + TAKEOVER_HEAD, [[p] + _takeover_cells(g) for p, g in summary["planners"].items()]),
+    ranked = [(p, summary["planners"][p]) for p in summary.get("ranking") or sorted(summary["planners"])]
+    blocks += [("h2", "Per planner: takeovers (safest first: by takeover rate, then collision rate)"),
+               ("table", ["planner"] + TAKEOVER_HEAD, [[p] + _takeover_cells(g) for p, g in ranked]),
                ("h2", "Per planner: safety and scores"),
-               ("table", ["planner"] + SCORE_HEAD, [[p] + _score_cells(g) for p, g in summary["planners"].items()]),
+               ("table", ["planner"] + SCORE_HEAD, [[p] + _score_cells(g) for p, g in ranked]),
                ("h2", "Per planner and family: takeovers"),
                ("table", ["planner", "family"] + TAKEOVER_HEAD + ["reasons"],
                 [[p, f] + _takeover_cells(g) + [_reasons_text(g["takeover_reasons"])]

@@ -217,6 +217,20 @@ def _group(recs: list[dict]) -> dict:
     return out
 
 
+def ranking(per_planner: dict) -> list[str]:
+    """The planners, safest first: by takeovers per 100 autonomous km (none driven: last), then
+    the collision rate, then the mean nuPlan score (higher first), then the name."""
+    def key(p):
+        g = per_planner[p]
+        rate = (g.get("takeovers_per_100km") or {}).get("value")
+        coll = (g.get("collision_rate") or {}).get("value")
+        nup = g.get("mean_nuplan_score")
+        return (math.inf if rate is None else rate, math.inf if coll is None else coll,
+                -(nup if nup is not None else -math.inf), p)
+
+    return sorted(per_planner, key=key)
+
+
 def _reason_group(k: int, total: int, auto_km: float) -> dict:
     return {"takeovers": k, "share_of_takeovers": k / total if total else None, **_rate_block(k, auto_km)}
 
@@ -292,6 +306,7 @@ def summarize(records: list[dict], suite: dict | None = None, worst_n: int | Non
                    "error_runs": sum(not _is_ok(r) for r in recs), "planners": planners, "families": families,
                    "reasons": seen_reasons},
         "planners": per_planner,
+        "ranking": ranking(per_planner),
         "families": per_family,
         "reasons": per_reason,
         "worst_runs": worst,
