@@ -12,7 +12,7 @@ from __future__ import annotations
 
 import numpy as np
 
-from cosim.metrics import collision_matrix, min_ttc, min_ttc_pair, own_steps
+from cosim.metrics import collision_matrix, min_ttc_pair, own_steps
 from driveirl.api import AgentKind
 from driveirl.runlog import RunLog
 
@@ -59,7 +59,7 @@ def safety_events(log: RunLog, expert_run: bool = False) -> dict:
     overlap, front = collision_matrix(log)
     own = own_steps(log, expert_run)
     events = collision_events(log, overlap, front, own, expert_run)
-    pair = min_ttc_pair(log)
-    ttc = None if pair is None else round(float(min_ttc(log)[1]), 3)
+    pair = min_ttc_pair(log)  # one TTC pass: the step, the road user and the value
     return {"collision_count": len(events), "collision_events": events[:MAX_EVENTS],
-            "min_ttc_event": None if pair is None else {"ttc_s": ttc, **event(log, *pair, own, expert_run)}}
+            "min_ttc_event": None if pair is None else {"ttc_s": round(pair[2], 3),
+                                                        **event(log, pair[0], pair[1], own, expert_run)}}

@@ -80,7 +80,7 @@ from scipy.signal import savgol_filter
 
 from driveirl.planning.ahead import clipped_x_range
 from driveirl.runlog import MODE_PLANNER, RunLog
-from driveirl.geometry import box_corners, boxes_overlap, projected_contact, wrap_angle
+from driveirl.geometry import box_corners, box_point_distance, boxes_overlap, projected_contact, wrap_angle
 from cosim.route_metrics import progress, route_arc_length, route_distance  # noqa: F401 (public here too)
 
 # ---- thresholds ---------------------------------------------------------------------------
@@ -216,14 +216,14 @@ def min_ttc(
     return ttc, float(ttc.min())
 
 
-def min_ttc_pair(log: RunLog) -> tuple[int, int] | None:
-    """(step, agent slot) of the run's minimum TTC (:func:`min_ttc`; the first such pair), None
-    when there is no TTC event."""
+def min_ttc_pair(log: RunLog) -> tuple[int, int, float] | None:
+    """(step, agent slot, TTC [s]) of the run's minimum TTC (:func:`min_ttc`'s minimum; the first
+    such pair), None when there is no TTC event."""
     ti, ni, first = _ttc_pairs(log)
     if ti.size == 0 or not np.isfinite(first).any():
         return None
     p = int(np.argmin(first))
-    return int(ti[p]), int(ni[p])
+    return int(ti[p]), int(ni[p]), float(first[p])
 
 
 def _ttc_pairs(log: RunLog, horizon_s: float = TTC_HORIZON_S, step_s: float = TTC_STEP_S,
@@ -494,9 +494,9 @@ def compute_metrics(log: RunLog, expert: RunLog | None = None, expert_run: bool 
     gap = lead_gap(log)
     gap_min = float(gap.min())
     # ego box to pedestrian (kind 1) centres while the ego moves > 1 m/s (docs/metrics.md, crosswalks)
-    rel = np.maximum(np.abs(_to_ego_frame(log, log.agents_xy)) - np.array([log.ego_length, log.ego_width]) / 2.0, 0.0)
+    clear = box_point_distance(log.ego_xy[:, None], log.ego_yaw[:, None], log.ego_length, log.ego_width, log.agents_xy)
     near = log.agents_valid & (log.agents_kind == 1) & (np.asarray(log.ego_v) > 1.0)[:, None]
-    ped_clear = float(np.where(near, np.hypot(rel[..., 0], rel[..., 1]), np.inf).min(initial=np.inf))
+    ped_clear = float(np.where(near, clear, np.inf).min(initial=np.inf))
     tailgate = bool(gap_min < TAILGATE_GAP_M)
     offroad_max = float(np.max(log.offroad_m)) if np.size(log.offroad_m) else 0.0
     not_offroad = bool(offroad_max <= OFFROAD_THRESHOLD_M)

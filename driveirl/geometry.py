@@ -298,6 +298,20 @@ def project_near(points: np.ndarray, poly: np.ndarray, s: np.ndarray, s_guess: n
     return s_proj, lateral, heading
 
 
+def to_box_frame(xy, yaw, pts: np.ndarray) -> np.ndarray:
+    """Points (..., 2) [m] in the frame of a box with centre xy (..., 2) and yaw (...) [rad]
+    (+x along the yaw, +y to its left); leading dimensions broadcast."""
+    rel = pts - np.asarray(xy, float)
+    c, s = np.cos(yaw), np.sin(yaw)
+    return np.stack([c * rel[..., 0] + s * rel[..., 1], -s * rel[..., 0] + c * rel[..., 1]], axis=-1)
+
+
+def box_point_distance(xy, yaw, length: float, width: float, pts: np.ndarray) -> np.ndarray:
+    """(...) [m]: distance from a box (centre xy, yaw, length x width) to points (..., 2), 0 inside."""
+    out = np.abs(to_box_frame(xy, yaw, pts)) - np.array([length, width]) / 2.0
+    return np.hypot(*np.moveaxis(np.maximum(out, 0.0), -1, 0))
+
+
 def box_separation(dx, dy, yaw_a, hla, hwa, yaw_b, hlb, hwb):
     """Signed separating-axis separation [m] of oriented rectangles A and B (broadcasting).
 

@@ -9,9 +9,10 @@ import numpy as np
 import pytest
 
 from cosim import metrics as M
-from cosim.closed_loop.yielding import (CrosswalkYield, YieldRule, clearance, crossing_axes, crosswalk_yield_record,
+from cosim.closed_loop.yielding import (CrosswalkYield, YieldRule, crossing_axes, crosswalk_yield_record,
                                         pad_polygons, polygon_distance)
 from driveirl.api import AgentKind
+from driveirl.geometry import box_point_distance
 from driveirl.runlog import MODE_EXPERT
 from tests.test_metrics import make_log
 
@@ -125,9 +126,9 @@ def test_polygon_distance_and_clearance_by_hand():
     assert d == pytest.approx([0.0, 1.0, np.hypot(1.0, 1.0)])
     # ego centre (0, 0) heading +x, 4.8 x 1.9: half extents 2.4, 0.95
     pts = np.array([[5.4, 3.95], [1.0, 2.95], [0.0, 0.0], [-2.4, 0.0]])
-    assert clearance((0.0, 0.0), 0.0, L, W, pts) == pytest.approx([np.hypot(3.0, 3.0), 2.0, 0.0, 0.0])
+    assert box_point_distance((0.0, 0.0), 0.0, L, W, pts) == pytest.approx([np.hypot(3.0, 3.0), 2.0, 0.0, 0.0])
     # rotated 90 degrees: the box spans y in [-2.4, 2.4]
-    assert clearance((0.0, 0.0), np.pi / 2, L, W, np.array([[0.0, 5.4]])) == pytest.approx([3.0])
+    assert box_point_distance((0.0, 0.0), np.pi / 2, L, W, np.array([[0.0, 5.4]])) == pytest.approx([3.0])
 
 
 def _pedestrian_log(walker_y=-3.0, walker_vy=1.3):
@@ -154,7 +155,7 @@ def test_the_log_count_and_the_clearance_metric():
     k = np.arange(log.n_steps)
     by_hand = np.hypot(np.maximum(np.abs(12.0 - k) - 2.4, 0.0), np.maximum(np.abs(-3.0 + 0.13 * k) - 0.95, 0.0))
     assert int(np.argmin(by_hand)) == 14 and m["min_pedestrian_clearance_m"] == pytest.approx(0.23)
-    assert m["min_pedestrian_clearance_m"] == pytest.approx(float(clearance(log.ego_xy[:, None], log.ego_yaw[:, None], L, W,
+    assert m["min_pedestrian_clearance_m"] == pytest.approx(float(box_point_distance(log.ego_xy[:, None], log.ego_yaw[:, None], L, W,
                                                                             log.agents_xy).min()))
     # not part of Safety: still the paper's mean of four checks (docs/metrics.md)
     assert m["safety"] == np.mean([not m["collision"], not m["offroad"], m["ttc_within_bound"], not m["tailgate"]])

@@ -34,6 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from driveirl.api import AgentKind
+from driveirl.geometry import box_point_distance
 
 
 @dataclass(frozen=True)
@@ -81,19 +82,6 @@ def polygon_distance(pts: np.ndarray, polys: np.ndarray) -> np.ndarray:
     u = np.clip(np.sum(rel * d, -1) / np.maximum(np.sum(d * d, -1), 1e-12), 0.0, 1.0)
     edge = np.linalg.norm(rel - u[..., None] * d, axis=-1).min(axis=-1)
     return np.where(inside(pts, polys), 0.0, edge)
-
-
-def to_ego_frame(ego_xy, ego_yaw, pts: np.ndarray) -> np.ndarray:
-    """Points (..., 2) [m] in the ego frame (ego centre (2,), yaw [rad])."""
-    rel = pts - np.asarray(ego_xy, float)
-    c, s = np.cos(ego_yaw), np.sin(ego_yaw)
-    return np.stack([c * rel[..., 0] + s * rel[..., 1], -s * rel[..., 0] + c * rel[..., 1]], axis=-1)
-
-
-def clearance(ego_xy, ego_yaw, length: float, width: float, pts: np.ndarray) -> np.ndarray:
-    """(...) [m]: distance from the ego box to points (..., 2), 0 inside."""
-    out = np.abs(to_ego_frame(ego_xy, ego_yaw, pts)) - np.array([length, width]) / 2.0
-    return np.hypot(*np.moveaxis(np.maximum(out, 0.0), -1, 0))
 
 
 def crossing_axes(polys: np.ndarray, ego_yaw: float) -> np.ndarray:
@@ -176,7 +164,7 @@ class CrosswalkYield:
         prio = priority(front, ego_yaw, p_xy, np.asarray(yaw, float)[ped], np.asarray(v, float)[ped], polys, self.rule)
         for i, (c, row) in enumerate(zip(new, prio)):
             if row.any():
-                d = clearance(ego_xy, ego_yaw, length, width, p_xy[row])
+                d = box_point_distance(ego_xy, ego_yaw, length, width, p_xy[row])
                 j = int(np.argmin(d))
                 along = float((p_xy[row][j] - front[1]) @ crossing_axes(polys[i:i + 1], ego_yaw)[0])
                 return Violation(c, int(row.sum()), float(d[j]), along, float(ego_v))
