@@ -3,8 +3,11 @@
 Conventions: SI units, yaw [rad] counter-clockwise from +x, positions at box centres. "Ego
 frame" = origin at the ego box centre, +x along the ego yaw, +y to its left. A collision counts
 for the driver under test only at the steps it drove; the takeover recovery's are
-``recovery_collision`` (cosim/attribution.py). Every other check that is "at every step" runs
-over all logged steps, whoever drives; ``planner_mode_fraction`` says how much was the planner's.
+``recovery_collision`` (cosim/attribution.py). Every other per-step check and score runs over
+the same steps, the driver under test's (:func:`own_steps`): a takeover recovery is neither
+credited nor blamed (the takeover rate counts it), and its route progress, distance and L2 are
+not the planner's. A planner run with no step of its own scores 0 (``planner_drove`` false).
+``planner_mode_fraction`` says how much of the run was the planner's.
 
 Low-level signals
 -----------------
@@ -76,11 +79,12 @@ import math
 from typing import NamedTuple
 
 import numpy as np
-from scipy.signal import savgol_filter
 
 from driveirl.planning.ahead import clipped_x_range
 from driveirl.runlog import MODE_PLANNER, RunLog
 from driveirl.geometry import box_corners, box_point_distance, boxes_overlap, projected_contact, wrap_angle
+from cosim.comfort_metrics import (COMFORT_BOUNDS, SAVGOL_POLYORDER, SAVGOL_WINDOW_S, comfort_checks,  # noqa: F401
+                                   comfort_signals, savgol_window)  # (public here too)
 from cosim.route_metrics import progress, route_arc_length, route_distance  # noqa: F401 (public here too)
 
 # ---- thresholds ---------------------------------------------------------------------------
@@ -93,16 +97,6 @@ TAILGATE_GAP_M = 1.5  # [m] tailgating when the lead gap drops below this
 MIN_ROUTE_PROGRESS_M = 1.0  # [m] Progress: must make more than this along the route
 MAX_ROUTE_DEVIATION_M = 4.0  # [m] Progress: max distance to the route must not exceed this
 
-COMFORT_BOUNDS = {  # name: (lower, upper) on the signal, strict inequalities
-    "lon_accel": (-4.05, 2.40),  # [m/s^2]
-    "lat_accel": (-4.89, 4.89),  # [m/s^2]
-    "yaw_rate": (-0.95, 0.95),  # [rad/s]
-    "yaw_accel": (-1.93, 1.93),  # [rad/s^2]
-    "jerk_lon": (-4.13, 4.13),  # [m/s^3]
-    "jerk": (-8.37, 8.37),  # [m/s^3] (magnitude, >= 0)
-}
-SAVGOL_WINDOW_S = 1.5  # [s] ~15 samples at 0.1 s
-SAVGOL_POLYORDER = 2
 
 L2_YAW_WEIGHT = 2.5  # [m/rad]
 
@@ -286,68 +280,7 @@ def lead_gap(log: RunLog, kinds: tuple[int, ...] | None = None) -> np.ndarray:
     return np.where(cand, gap, np.inf).min(axis=1)
 
 
-# ---- comfort ------------------------------------------------------------------------------
-def savgol_window(n: int, dt: float, window_s: float = SAVGOL_WINDOW_S) -> int:
-    """Odd Savitzky-Golay window [samples]: round(window_s / dt) made odd, at most n (odd)."""
-    w = max(int(round(window_s / dt)), 3)
-    if w % 2 == 0:
-        w += 1
-    w = min(w, n if n % 2 == 1 else n - 1)
-    return w
-
-
-def _savgol(y: np.ndarray, window: int, polyorder: int, deriv: int, dt: float) -> np.ndarray:
-    if window <= deriv or window < 3:  # too short to estimate a derivative
-        return np.zeros_like(y) if deriv > 0 else y.copy()
-    return savgol_filter(y, window, min(polyorder, window - 1), deriv=deriv, delta=dt, mode="interp")
-
-
-def comfort_signals(log: RunLog, window_s: float = SAVGOL_WINDOW_S, polyorder: int = SAVGOL_POLYORDER) -> dict[str, np.ndarray]:
-    """Smoothed ego dynamics per step, each (T,):
-
-    - lon_accel [m/s^2] = S'(v)          - jerk_lon [m/s^3] = S''(v)
-    - yaw_rate [rad/s] = S'(unwrap(yaw))  - yaw_accel [rad/s^2] = S''(unwrap(yaw))
-    - lat_accel [m/s^2] = S(v) * yaw_rate (centripetal, no side slip)
-    - jerk_lat [m/s^3] = lon_accel * yaw_rate + S(v) * yaw_accel (= d lat_accel / dt)
-    - jerk [m/s^3] = hypot(jerk_lon, jerk_lat) (norm of d/dt of (lon_accel, lat_accel))
-
-    S^(k) is scipy.signal.savgol_filter with polyorder ``polyorder`` (2), deriv=k, delta=dt,
-    mode="interp", window :func:`savgol_window` (15 samples at dt = 0.1 s; shrunk to the
-    largest odd length <= T for short logs; all-zero derivatives for T < 3). Every signal is a
-    single-stage derivative of a logged quantity, and the ends use the polynomial fitted to
-    the last full window rather than padding, so the ends do not blow up. The logged ``ego_a``
-    is not used (it may be a command); a_lon is derived from the logged speed.
-    """
-    dt = float(log.dt)
-    n = log.n_steps
-    w = savgol_window(n, dt, window_s)
-    v = np.asarray(log.ego_v, float)
-    yaw = np.unwrap(np.asarray(log.ego_yaw, float))
-    v_s = _savgol(v, w, polyorder, 0, dt)
-    a_lon = _savgol(v, w, polyorder, 1, dt)
-    j_lon = _savgol(v, w, polyorder, 2, dt)
-    yr = _savgol(yaw, w, polyorder, 1, dt)
-    ya = _savgol(yaw, w, polyorder, 2, dt)
-    a_lat = v_s * yr
-    j_lat = a_lon * yr + v_s * ya
-    return {
-        "lon_accel": a_lon,
-        "lat_accel": a_lat,
-        "yaw_rate": yr,
-        "yaw_accel": ya,
-        "jerk_lon": j_lon,
-        "jerk_lat": j_lat,
-        "jerk": np.hypot(j_lon, j_lat),
-    }
-
-
-def comfort_checks(signals: dict[str, np.ndarray]) -> dict[str, bool]:
-    """Each of the six comfort bounds (COMFORT_BOUNDS, strict) holds at every step."""
-    out = {}
-    for name, (lo, hi) in COMFORT_BOUNDS.items():
-        x = signals[name]
-        out[name] = bool(x.size == 0 or (x.min() > lo and x.max() < hi))
-    return out
+# ---- comfort: cosim/comfort_metrics.py (Savitzky-Golay signals and the six bounds) --------
 
 
 # ---- progress and route -------------------------------------------------------------------
@@ -368,22 +301,27 @@ def distance_driven(log: RunLog) -> float:
 
 
 # ---- expert comparison --------------------------------------------------------------------
-def _shared_steps(log: RunLog, expert: RunLog) -> tuple[np.ndarray, np.ndarray]:
+def _shared_steps(log: RunLog, expert: RunLog, steps: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Indices (into log, into expert) of the steps at the same time, of log's mask ``steps``."""
     if not math.isclose(float(log.dt), float(expert.dt), rel_tol=1e-6):
         raise ValueError(f"logs have different dt: {log.dt} vs {expert.dt}")
     ka = np.round(np.asarray(log.t, float) / log.dt).astype(np.int64)
     kb = np.round(np.asarray(expert.t, float) / expert.dt).astype(np.int64)
     _, ia, ib = np.intersect1d(ka, kb, assume_unique=True, return_indices=True)
+    if steps is not None:
+        keep = np.asarray(steps)[ia]
+        ia, ib = ia[keep], ib[keep]
     return ia, ib
 
 
-def l2_with_yaw(log: RunLog, expert: RunLog, yaw_weight: float = L2_YAW_WEIGHT) -> float | None:
+def l2_with_yaw(log: RunLog, expert: RunLog, yaw_weight: float = L2_YAW_WEIGHT,
+                steps: np.ndarray | None = None) -> float | None:
     """Mean over shared steps of ||xy - xy_expert|| + yaw_weight * |wrap(yaw - yaw_expert)|.
 
     Steps are matched by time (round(t / dt), dt must be equal); [m] (yaw term 2.5 m per rad).
-    None when the logs share no step.
+    Only the steps of this log's (T,) bool mask ``steps`` when given. None when no step is left.
     """
-    ia, ib = _shared_steps(log, expert)
+    ia, ib = _shared_steps(log, expert, steps)
     if ia.size == 0:
         return None
     d = np.linalg.norm(log.ego_xy[ia] - expert.ego_xy[ib], axis=1)
@@ -391,66 +329,94 @@ def l2_with_yaw(log: RunLog, expert: RunLog, yaw_weight: float = L2_YAW_WEIGHT) 
     return float(np.mean(d + yaw_weight * dyaw))
 
 
-def l2(log: RunLog, expert: RunLog) -> float | None:
-    """Mean over shared steps of ||xy - xy_expert|| [m]; None when no step is shared."""
-    ia, ib = _shared_steps(log, expert)
+def l2(log: RunLog, expert: RunLog, steps: np.ndarray | None = None) -> float | None:
+    """Mean over shared steps (of ``steps``, as :func:`l2_with_yaw`) of ||xy - xy_expert|| [m];
+    None when no step is left."""
+    ia, ib = _shared_steps(log, expert, steps)
     if ia.size == 0:
         return None
     return float(np.mean(np.linalg.norm(log.ego_xy[ia] - expert.ego_xy[ib], axis=1)))
 
 
 # ---- nuPlan sub-scores --------------------------------------------------------------------
-def speed_limit_compliance(log: RunLog, max_overspeed_mps: float = MAX_OVERSPEED_MPS) -> float:
+def _overspeed(log: RunLog, steps: np.ndarray | None) -> np.ndarray:
+    """max(0, v - limit) per step [m/s], 0 where the limit is unknown (nan or <= 0) or, with the
+    (T,) bool mask ``steps``, outside it."""
+    lim = np.asarray(log.speed_limit, float)
+    known = np.isfinite(lim) & (lim > 0)
+    if steps is not None:
+        known &= steps
+    return np.where(known, np.maximum(np.asarray(log.ego_v, float) - np.where(known, lim, 0.0), 0.0), 0.0)
+
+
+def speed_limit_compliance(log: RunLog, max_overspeed_mps: float = MAX_OVERSPEED_MPS,
+                           steps: np.ndarray | None = None) -> float:
     """nuPlan speed_limit_compliance in [0, 1].
 
     1 - sum_i max(0, v_i - limit_i) * dt / (max_overspeed_mps * (t[-1] - t[0])), clipped to
     [0, 1]; 1 when the log spans no time. Steps with an unknown limit (nan or <= 0) count 0.
+    With the (T,) bool mask ``steps``: the sum over those steps, the duration their share of
+    the log's (mean(steps) * (t[-1] - t[0])); 1 when the mask is empty.
     """
     if log.n_steps < 2:
         return 1.0
-    duration = float(log.t[-1] - log.t[0])
+    duration = float(log.t[-1] - log.t[0]) * (1.0 if steps is None else float(np.mean(steps)))
     if duration <= 0:
         return 1.0
-    lim = np.asarray(log.speed_limit, float)
-    known = np.isfinite(lim) & (lim > 0)
-    over = np.where(known, np.maximum(np.asarray(log.ego_v, float) - np.where(known, lim, 0.0), 0.0), 0.0)
+    over = _overspeed(log, steps)
     loss = over.sum() * float(log.dt) / (max(max_overspeed_mps, 1e-3) * duration)
     return float(np.clip(1.0 - loss, 0.0, 1.0))
 
 
-def max_overspeed(log: RunLog) -> float:
-    """max over steps of max(0, v - speed_limit) [m/s] (steps with unknown limit ignored)."""
-    lim = np.asarray(log.speed_limit, float)
-    known = np.isfinite(lim) & (lim > 0)
-    if not known.any():
-        return 0.0
-    return float(max(0.0, (np.asarray(log.ego_v, float)[known] - lim[known]).max()))
+def max_overspeed(log: RunLog, steps: np.ndarray | None = None) -> float:
+    """max over steps (of the (T,) bool mask ``steps`` when given) of max(0, v - speed_limit)
+    [m/s] (steps with unknown limit ignored)."""
+    return float(_overspeed(log, steps).max(initial=0.0))
 
 
-def backward_progress(log: RunLog, window_s: float = DIRECTION_WINDOW_S) -> float:
+def own_arc_length(s: np.ndarray, steps: np.ndarray | None) -> np.ndarray:
+    """Arc length (T,) [m] accumulated over the moves into the (T,) bool mask ``steps`` only:
+    s[0] plus the cumulative sum of the increments s[i] - s[i - 1] with steps[i] (the move from
+    step i - 1 into step i belongs to whoever drove it); s itself without a mask or when every
+    step is in it."""
+    if steps is None or bool(np.all(steps)):
+        return s
+    ds = np.where(steps[1:], np.diff(s), 0.0)
+    return s[0] + np.concatenate([[0.0], np.cumsum(ds)])
+
+
+def backward_progress(log: RunLog, window_s: float = DIRECTION_WINDOW_S, steps: np.ndarray | None = None,
+                      s: np.ndarray | None = None) -> float:
     """Worst progress against the route direction over any window of window_s [m] (>= 0).
 
     = max(0, -min_i (s[i] - s[max(0, i - n)])), n = round(window_s / dt), s as in
-    :func:`route_arc_length`.
+    :func:`route_arc_length` (``s``, when the caller has it), counting only the moves into the
+    (T,) bool mask ``steps`` when given (:func:`own_arc_length`).
     """
     if log.n_steps < 2:
         return 0.0
-    s = route_arc_length(log)
+    s = own_arc_length(route_arc_length(log) if s is None else s, steps)
     n = max(int(round(window_s / float(log.dt))), 1)
     idx = np.arange(s.size)
     d = s - s[np.maximum(idx - n, 0)]
     return float(max(0.0, -d.min()))
 
 
-def driving_direction_compliance(log: RunLog, window_s: float = DIRECTION_WINDOW_S) -> float:
-    """nuPlan driving_direction_compliance: 1 / 0.5 / 0 for backward progress (see
+def direction_score(backward_m: float) -> float:
+    """nuPlan driving_direction_compliance: 1 / 0.5 / 0 for backward progress [m] (see
     :func:`backward_progress`) < 2 m / < 6 m / >= 6 m."""
-    m = backward_progress(log, window_s)
+    m = backward_m
     if m < DIRECTION_COMPLIANCE_M:
         return 1.0
     if m < DIRECTION_VIOLATION_M:
         return 0.5
     return 0.0
+
+
+def driving_direction_compliance(log: RunLog, window_s: float = DIRECTION_WINDOW_S,
+                                 steps: np.ndarray | None = None) -> float:
+    """:func:`direction_score` of :func:`backward_progress` (over the moves into ``steps``)."""
+    return direction_score(backward_progress(log, window_s, steps))
 
 
 def progress_ratio(ego_progress_m: float, expert_progress_m: float | None,
@@ -475,6 +441,11 @@ def _f(x) -> float | None:
     return x if math.isfinite(x) else None
 
 
+def _extreme(f, x: np.ndarray) -> float | None:
+    """f(x) as a float, None for an empty x (a run with no step of its own)."""
+    return float(f(x)) if x.size else None
+
+
 def compute_metrics(log: RunLog, expert: RunLog | None = None, expert_run: bool = False) -> dict:
     """All per-run metrics as a flat JSON-serialisable dict of float / bool / None.
 
@@ -488,25 +459,27 @@ def compute_metrics(log: RunLog, expert: RunLog | None = None, expert_run: bool 
         raise ValueError("empty run log")
     overlap, front = collision_matrix(log)
     hit_steps, front_steps = np.flatnonzero(overlap.any(axis=1)), np.flatnonzero(front.any(axis=1))
-    own = own_steps(log, expert_run)
+    own = own_steps(log, expert_run)  # every score below is over these steps (module docstring)
     at_fault = bool(front.any(axis=1)[own].any())  # the driver under test's front collision
-    ttc, ttc_min = min_ttc(log)
-    gap = lead_gap(log)
-    gap_min = float(gap.min())
+    ttc_min = float(min_ttc(log)[0][own].min(initial=np.inf))
+    gap_min = float(lead_gap(log)[own].min(initial=np.inf))
     # ego box to pedestrian (kind 1) centres while the ego moves > 1 m/s (docs/metrics.md, crosswalks)
     clear = box_point_distance(log.ego_xy[:, None], log.ego_yaw[:, None], log.ego_length, log.ego_width, log.agents_xy)
-    near = log.agents_valid & (log.agents_kind == 1) & (np.asarray(log.ego_v) > 1.0)[:, None]
+    near = log.agents_valid & (log.agents_kind == 1) & ((np.asarray(log.ego_v) > 1.0) & own)[:, None]
     ped_clear = float(np.where(near, clear, np.inf).min(initial=np.inf))
     tailgate = bool(gap_min < TAILGATE_GAP_M)
-    offroad_max = float(np.max(log.offroad_m)) if np.size(log.offroad_m) else 0.0
+    offroad_max = float(np.asarray(log.offroad_m, float)[own].max(initial=0.0)) if np.size(log.offroad_m) else 0.0
     not_offroad = bool(offroad_max <= OFFROAD_THRESHOLD_M)
     ttc_ok = bool(ttc_min > TTC_BOUND_S)
 
-    sig = comfort_signals(log)
+    sig = {name: x[own] for name, x in comfort_signals(log, steps=own).items()}  # each stretch on its own
     checks = comfort_checks(sig)
     comfortable = all(checks.values())
 
-    route_prog, route_dev = progress(log)
+    s_route = route_arc_length(log)
+    s_own = own_arc_length(s_route, own)
+    route_prog = float(s_own[-1] - s_own[0])
+    route_dev = float(route_distance(log, s=s_route)[own].max(initial=0.0))
     prog_ok = route_prog > MIN_ROUTE_PROGRESS_M
     dev_ok = route_dev <= MAX_ROUTE_DEVIATION_M
 
@@ -519,20 +492,21 @@ def compute_metrics(log: RunLog, expert: RunLog | None = None, expert_run: bool 
     if expert is not None:
         s_exp = route_arc_length(log, np.asarray(expert.ego_xy, float))  # on this log's route
         expert_prog = float(s_exp[-1] - s_exp[0]) if s_exp.size else 0.0
-        l2y = l2_with_yaw(log, expert)
-        l2m = l2(log, expert)
+        l2y = l2_with_yaw(log, expert, steps=own)
+        l2m = l2(log, expert, steps=own)
 
     ratio = progress_ratio(route_prog, expert_prog)
+    backward = backward_progress(log, steps=own, s=s_route)
     m_coll = 0.0 if at_fault else 1.0
     m_area = 1.0 if not_offroad else 0.0
-    m_dir = driving_direction_compliance(log)
+    m_dir = direction_score(backward)
     m_prog = 1.0 if ratio >= MIN_PROGRESS_RATIO else 0.0
-    speed = speed_limit_compliance(log)
+    speed = speed_limit_compliance(log, steps=own)
     w = NUPLAN_WEIGHTS
     weighted = (w["progress"] * ratio + w["ttc"] * float(ttc_ok) + w["speed_limit"] * speed
                 + w["comfort"] * float(comfortable)) / sum(w.values())
     nuplan = m_coll * m_area * m_dir * m_prog * weighted
-    drove = expert_run or bool(np.any(np.asarray(log.ego_mode) == MODE_PLANNER))
+    drove = bool(own.any())
     if not drove:  # SUMO's expert drove every step: nothing here is the planner's (docs/metrics.md)
         safety = comfort = progress_score = nuplan = 0.0
 
@@ -570,27 +544,24 @@ def compute_metrics(log: RunLog, expert: RunLog | None = None, expert_run: bool 
         # run facts
         "duration_s": float(log.t[-1] - log.t[0]),
         "mean_speed_mps": float(np.mean(log.ego_v)),
-        "max_overspeed_mps": max_overspeed(log),
+        "max_overspeed_mps": max_overspeed(log, steps=own),
         "planner_mode_fraction": float(np.mean(np.asarray(log.ego_mode) == MODE_PLANNER)),
         # comfort details
         "comfortable": bool(comfortable),
     }
     for name in COMFORT_BOUNDS:
         out[f"comfort_{name}_ok"] = checks[name]
-    out["comfort_min_lon_accel"] = float(sig["lon_accel"].min())
-    out["comfort_max_lon_accel"] = float(sig["lon_accel"].max())
-    out["comfort_max_abs_lat_accel"] = float(np.abs(sig["lat_accel"]).max())
-    out["comfort_max_abs_yaw_rate"] = float(np.abs(sig["yaw_rate"]).max())
-    out["comfort_max_abs_yaw_accel"] = float(np.abs(sig["yaw_accel"]).max())
-    out["comfort_max_abs_jerk_lon"] = float(np.abs(sig["jerk_lon"]).max())
-    out["comfort_max_abs_jerk"] = float(sig["jerk"].max())
+    out["comfort_min_lon_accel"] = _extreme(np.min, sig["lon_accel"])
+    out["comfort_max_lon_accel"] = _extreme(np.max, sig["lon_accel"])
+    for name in ("lat_accel", "yaw_rate", "yaw_accel", "jerk_lon", "jerk"):
+        out[f"comfort_max_abs_{name}"] = _extreme(np.max, np.abs(sig[name]))
     # nuPlan closed-loop score and its parts
     out.update({
         "nuplan_score": float(nuplan),
         "nuplan_no_at_fault_collision": m_coll,
         "nuplan_drivable_area_compliance": m_area,
         "nuplan_driving_direction_compliance": m_dir,
-        "nuplan_backward_progress_m": backward_progress(log),
+        "nuplan_backward_progress_m": backward,
         "nuplan_making_progress": m_prog,
         "nuplan_progress_ratio": float(ratio),
         "nuplan_ttc_within_bound": float(ttc_ok),

@@ -178,8 +178,8 @@ def test_a_collision_in_takeover_recovery_is_the_recovery_drivers_not_the_planne
     recovered = dataclasses.replace(log, ego_mode=mode)
     m = M.compute_metrics(recovered)
     assert not m["collision"] and m["recovery_collision"] and m["first_front_collision_t_s"] == pytest.approx(0.3)
-    # Safety's collision check passes (the TTC and gap checks still see every step: issue 18, item 1)
-    assert m["safety"] == pytest.approx(planner_safety + 0.25)
+    # every Safety check sees only the planner's steps 0-2 (the agent 20, 12, 8 m ahead, pulling away)
+    assert planner_safety == 0.25 and m["safety"] == 1.0
     assert m["nuplan_no_at_fault_collision"] == 1.0 and safety_events(recovered)["collision_events"][0]["driver"] == "recovery"
     # an expert run: every step is the driver under test's
     expert = dataclasses.replace(log, ego_mode=np.full(T, MODE_EXPERT, np.int8))
@@ -198,6 +198,43 @@ def test_a_run_the_planner_never_drove_scores_zero_and_is_flagged():
     m = M.compute_metrics(expert_only)
     assert not m["planner_drove"] and (m["safety"], m["comfort"], m["progress"], m["nuplan_score"]) == (0, 0, 0, 0)
     assert M.compute_metrics(expert_only, expert_run=True)["nuplan_score"] > 0.9  # the expert's own run
+
+
+def test_a_takeover_recovery_is_neither_credited_nor_blamed():
+    """Steps 20-39 are a recovery (SUMO's expert drives): it speeds, leaves the road, brakes hard,
+    backs up, tailgates and closes in on a car; the planner's steps 0-20 are clean. Every score
+    is the planner's alone, and the recovery's progress and L2 are not credited to it."""
+    T, k = 40, 20
+    xy = straight(T, v=10.0)
+    v = np.full(T, 10.0)
+    v[k + 1:] = 25.0  # recovery: 10 m/s over the 15 m/s limit
+    xy[k + 1:, 0] = xy[k, 0] - 3.0 * np.arange(1, T - k)  # ... and 3 m a step backwards
+    offroad = np.zeros(T)
+    offroad[k + 5:] = 2.0
+    agent = np.zeros((T, 1, 2))
+    agent[:, 0, 0] = 500.0  # far ahead on the planner's steps
+    agent[k + 1:, 0, 0] = xy[k + 1:, 0] + 4.8 / 2 + 1.0 + 2.0  # 1.0 m ahead bumper to bumper, stopped
+    log = make_log(xy, ego_v=v, offroad_m=offroad, agents_xy=agent)
+    mode = np.full(T, MODE_PLANNER, np.int8)
+    mode[k:] = MODE_EXPERT  # the takeover fires at step k, so step k is still the planner's
+    recovered = dataclasses.replace(log, ego_mode=mode)
+    assert M.own_steps(recovered, expert_run=False).tolist() == [True] * (k + 1) + [False] * (T - k - 1)
+    whole = M.compute_metrics(log)  # as if the planner had driven the recovery too
+    assert whole["tailgate"] and whole["offroad"] and not whole["ttc_within_bound"] and whole["safety"] == 0.25
+    assert whole["nuplan_score"] == 0.0 and whole["max_overspeed_mps"] == pytest.approx(10.0)
+    expert = make_log(straight(T, v=10.0), ego_v=10.0)
+    m = M.compute_metrics(recovered, expert=expert)
+    clean = make_log(xy[: k + 1], ego_v=v[: k + 1], agents_xy=agent[: k + 1])  # the planner's own steps alone
+    c = M.compute_metrics(clean, expert=make_log(straight(k + 1, v=10.0), ego_v=10.0))
+    for key in ("safety", "comfort", "tailgate", "offroad", "offroad_max_m", "min_gap_m", "min_ttc_s",
+                "max_overspeed_mps", "nuplan_speed_limit_compliance", "nuplan_backward_progress_m",
+                "comfort_max_abs_jerk", "route_progress_m", "max_route_deviation_m", "l2_yaw_m"):
+        assert m[key] == pytest.approx(c[key]), key
+    assert m["safety"] == 1.0 and m["tailgate"] is False and m["offroad_max_m"] == 0.0
+    assert m["route_progress_m"] == pytest.approx(20.0)  # 20 moves at 1 m, none of the recovery's
+    assert m["nuplan_progress_ratio"] == pytest.approx(20.0 / 39.0)  # against the expert's whole run
+    assert m["l2_yaw_m"] == pytest.approx(0.0)  # the planner's steps were where the expert's were
+    assert m["distance_m"] > m["autonomous_distance_m"] == pytest.approx(20.0)  # facts of the whole run
 
 
 def test_collision_events_one_per_contact_and_the_closest_ttc_named():
