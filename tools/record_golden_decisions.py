@@ -1,0 +1,83 @@
+"""Record the golden planner decisions (tests/golden/driveirl_decisions.pkl.xz) with real SUMO.
+
+For every scenario family in scenarios/*.yaml, two variants (variant draws 0 and 1) are driven
+in closed loop by the shipped DriveIRL planner; every ``--every``-th planning step of the first
+``--duration`` s is recorded, at most ``--per-run`` inputs a run. Then each sequence is replayed
+(driveirl.evaluation.golden.decisions) through each planner configuration below and its
+decisions are stored next to the inputs. ``tests/test_golden_decisions.py`` replays the same
+inputs and checks that today's planner still makes them.
+
+Rerun only for a deliberate behaviour change, in its own commit with its evidence:
+    python tools/record_golden_decisions.py
+"""
+from __future__ import annotations
+
+import argparse
+import sys
+import time
+from pathlib import Path
+
+ROOT = Path(__file__).resolve().parents[1]
+sys.path.insert(0, str(ROOT))
+
+from cosim.closed_loop.runner import simulate  # noqa: E402
+from cosim.scenarios.schema import load_scenario  # noqa: E402
+from driveirl.evaluation import golden  # noqa: E402
+from driveirl.registry import make_planner  # noqa: E402
+
+OUT = ROOT / "tests" / "golden" / "driveirl_decisions.pkl.xz"
+CONFIGS = {  # name -> (planner, options): the shipped planner, and its network on every proposal
+    "driveirl": ("driveirl", {}),
+    "driveirl_no_filter": ("driveirl", {"safety_filter": False}),
+}
+
+
+class Recorder:
+    """Wraps a planner; keeps every ``every``-th input it plans on (at most ``limit``)."""
+
+    def __init__(self, planner, name: str, every: int, limit: int):
+        self.planner, self.name, self.every, self.limit = planner, name, every, limit
+        self.encoder: golden.SequenceEncoder | None = None
+        self.calls = 0
+
+    def reset(self, map, route) -> None:
+        self.encoder = golden.SequenceEncoder(self.name, map, route)
+        self.planner.reset(map, route)
+
+    def plan(self, inp):
+        if self.calls % self.every == 0 and len(self.encoder.inputs) < self.limit:
+            self.encoder.add(inp)
+        self.calls += 1
+        return self.planner.plan(inp)
+
+
+def main(argv=None) -> int:
+    p = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    p.add_argument("--every", type=int, default=5, help="record every N-th planning step (default 5)")
+    p.add_argument("--per-run", type=int, default=36, help="at most this many inputs per run (default 36)")
+    p.add_argument("--duration", type=float, default=40.0, help="[s] simulate at most this long per run (default 40)")
+    p.add_argument("--variants", type=int, default=2, help="variants per family (default 2)")
+    p.add_argument("--out", type=Path, default=OUT)
+    a = p.parse_args(argv)
+    sequences = []
+    for path in sorted((ROOT / "scenarios").glob("*.yaml")):
+        for v in range(a.variants):
+            sc = load_scenario(path, variant=v)
+            sc = sc.model_copy(update={"duration_s": min(sc.duration_s, a.duration)})
+            rec = Recorder(make_planner("driveirl", {}), f"{sc.name}/{v:03d}", a.every, a.per_run)
+            t0 = time.perf_counter()
+            simulate(sc, "driveirl", built=rec)
+            sequences.append(rec.encoder.encoded())
+            print(f"{rec.name}: {len(rec.encoder.inputs)} inputs ({time.perf_counter() - t0:.0f} s)", flush=True)
+    results = {}
+    for cfg, (name, options) in CONFIGS.items():
+        results[cfg] = [golden.decisions(lambda: make_planner(name, options), golden.decode(s)) for s in sequences]
+    golden.save(a.out, sequences, {k: {"planner": n, "options": o} for k, (n, o) in CONFIGS.items()}, results)
+    n = sum(len(s["inputs"]) for s in sequences)
+    print(f"{a.out.relative_to(ROOT)}: {n} inputs in {len(sequences)} sequences, "
+          f"{a.out.stat().st_size / 1e6:.1f} MB")
+    return 0
+
+
+if __name__ == "__main__":
+    raise SystemExit(main())
