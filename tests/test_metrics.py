@@ -642,3 +642,23 @@ def test_roundtrip_through_npz(tmp_path):
     log = _busy_log()
     log.save(tmp_path / "log.npz")
     assert M.compute_metrics(RunLog.load(tmp_path / "log.npz")) == M.compute_metrics(log)
+
+
+def test_numpy_savgol_equals_scipys():
+    """comfort_metrics._savgol is scipy.signal.savgol_filter(mode="interp") to rounding, on
+    random walks of every length the windows shrink to, each derivative and order."""
+    from scipy.signal import savgol_filter
+
+    from cosim.comfort_metrics import _savgol
+
+    rng = np.random.default_rng(0)
+    for n in (3, 4, 6, 15, 16, 301):
+        for w in (3, 5, 15):
+            for order in (1, 2, 3):
+                for d in (0, 1, 2):
+                    if w > n:
+                        continue
+                    y = np.cumsum(rng.normal(size=n))
+                    want = savgol_filter(y, w, min(order, w - 1), deriv=d, delta=DT, mode="interp") \
+                        if d <= min(order, w - 1) else np.zeros(n)
+                    assert np.allclose(_savgol(y, w, order, d, DT), want, rtol=1e-10, atol=1e-9), (n, w, order, d)
