@@ -2,6 +2,7 @@
 on it (or a red / yellow stop line), with nuPlan's IDM-planner parameters."""
 from __future__ import annotations
 
+import bisect
 import math
 import time
 from dataclasses import dataclass
@@ -47,32 +48,59 @@ class IDMPlanner(RouteFollower):
     def __init__(self, **options):
         self.p = IDMParams(**options)
 
+    def reset(self, map, route) -> None:
+        super().reset(map, route)
+        self._s = np.asarray(route.s, float).tolist()  # plain floats: the horizon loop is scalar
+        self._limit = np.asarray(route.speed_limit, float).tolist()
+        self._env = np.asarray(self.v_env, float).tolist()
+
     def plan(self, inp: PlannerInput) -> PlanResult:
         t_start = time.perf_counter()
         p, ego = self.p, inp.ego
         s0 = self._ego_s(inp)
         gap0, v_lead = self._leader(inp, s0, p)
         n = int(round(p.horizon_s / p.step_s)) + 1
-        s = np.empty(n); v = np.empty(n); a = np.empty(n)
-        s[0], v[0] = s0, ego.v
+        s, v, a = [float(s0)], [float(ego.v)], []
         lead_s = s0 + gap0  # the leader's rear, relative position along the route
+        dt, b = p.step_s, p.decel_mps2
         for k in range(n):
-            v0 = p.target_speed_mps if p.target_speed_mps is not None else float(np.interp(s[k], self.route.s, self.route.speed_limit))
-            gap = lead_s + v_lead * k * p.step_s - s[k] if math.isfinite(gap0) else math.inf
-            acc = float(idm_accel(v[k], v0, gap, v[k] - v_lead, p)) if math.isfinite(gap) else \
-                p.accel_mps2 * (1.0 - (v[k] / max(v0, 0.1)) ** p.delta)
+            sk, vk = s[k], v[k]
+            v0 = p.target_speed_mps if p.target_speed_mps is not None else interp(sk, self._s, self._limit)
+            gap = lead_s + v_lead * k * dt - sk if math.isfinite(gap0) else math.inf
+            acc = idm_accel_scalar(vk, v0, gap, vk - v_lead, p) if math.isfinite(gap) else \
+                p.accel_mps2 * (1.0 - (vk / max(v0, 0.1)) ** p.delta)
             acc = max(acc, -8.0)
-            if v[k] <= 0.0 and acc < 0.0:
+            if vk <= 0.0 and acc < 0.0:
                 acc = 0.0
             if k + 1 < n:
-                v_next = max(0.0, v[k] + acc * p.step_s)
+                v_next = max(0.0, vk + acc * dt)
                 if p.target_speed_mps is None:  # preview governor: brake at b into a slower stretch
-                    s_next = s[k] + 0.5 * (v[k] + v_next) * p.step_s
-                    v_next = min(v_next, max(float(np.interp(s_next, self.route.s, self.v_env)), v[k] - p.decel_mps2 * p.step_s))
-                    acc = (v_next - v[k]) / p.step_s
-                v[k + 1] = v_next
-                s[k + 1] = s[k] + 0.5 * (v[k] + v[k + 1]) * p.step_s
-            a[k] = acc
-        traj = self._along(s0, s, v, a, inp.t, p.step_s)
+                    s_next = sk + 0.5 * (vk + v_next) * dt
+                    v_next = min(v_next, max(interp(s_next, self._s, self._env), vk - b * dt))
+                    acc = (v_next - vk) / dt
+                v.append(v_next)
+                s.append(sk + 0.5 * (vk + v_next) * dt)
+            a.append(acc)
+        traj = self._along(s0, np.array(s), np.array(v), np.array(a), inp.t, p.step_s)
         return PlanResult(trajectory=traj, timing_ms={"total": (time.perf_counter() - t_start) * 1e3},
                           info={"lead_gap_m": gap0, "lead_speed_mps": v_lead})
+
+
+def idm_accel_scalar(v: float, v0: float, gap: float, dv: float, p: IDMParams) -> float:
+    """:func:`idm_accel` for plain floats (the same operations, without numpy's per-call cost)."""
+    s_star = p.min_gap_m + max(0.0, v * p.headway_s + v * dv / (2.0 * math.sqrt(p.accel_mps2 * p.decel_mps2)))
+    free = 1.0 - (v / max(v0, 0.1)) ** p.delta
+    inter = (s_star / max(gap, 0.1)) ** 2
+    return p.accel_mps2 * (free - inter)
+
+
+def interp(x: float, xp: list[float], fp: list[float]) -> float:
+    """np.interp(x, xp, fp) for one float on increasing xp, with numpy's own formula
+    (slope * (x - xp[j]) + fp[j]), so the result is the same double."""
+    if x <= xp[0]:
+        return fp[0]
+    if x >= xp[-1]:
+        return fp[-1]
+    j = bisect.bisect_right(xp, x) - 1
+    slope = (fp[j + 1] - fp[j]) / (xp[j + 1] - xp[j])
+    return slope * (x - xp[j]) + fp[j]
