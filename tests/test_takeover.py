@@ -197,3 +197,26 @@ def test_constant_speed_into_a_braking_lead_is_taken_over_and_re_engaged():
 def test_a_calm_drive_has_no_takeover():
     out = simulate(parse_scenario(STRAIGHT), "idm", {})
     assert out.takeovers == [] and (out.log.ego_mode == MODE_PLANNER).all()
+
+
+def test_the_near_slots_view_decides_as_the_full_view():
+    """On random crowded scenes, the collision, TTC and gap checks on the near slots alone give
+    the full view's collision and TTC verdicts, and the same gap wherever it is under the limit."""
+    from cosim.closed_loop.takeover import StepView, near_slots
+    from cosim.metrics import collision_matrix, lead_gap, min_ttc
+
+    rng = np.random.default_rng(3)
+    limit = 30.0
+    for _ in range(300):
+        n = 24
+        e = EgoState(t=0.0, x=0.0, y=0.0, yaw=float(rng.uniform(-np.pi, np.pi)), v=float(rng.uniform(0, 20)),
+                     a=0.0, steering=0.0)
+        ag = Agents(ids=tuple(f"a{i}" for i in range(n)), kind=np.zeros(n, np.int8),
+                    xy=rng.uniform(-80, 80, (n, 2)), yaw=rng.uniform(-np.pi, np.pi, n), v=rng.uniform(0, 20, n),
+                    a=np.zeros(n), length=rng.uniform(0.5, 12, n), width=rng.uniform(0.5, 2.6, n),
+                    lane=np.full(n, -1, np.int32), lane_s=np.zeros(n), valid=rng.random(n) < 0.8)
+        full, near = StepView.of(e, ag), StepView.of(e, ag, near_slots(e, ag, limit))
+        assert collision_matrix(full)[1].any() == collision_matrix(near)[1].any()
+        assert min_ttc(full)[1] == min_ttc(near)[1]
+        g_full, g_near = lead_gap(full)[0], lead_gap(near)[0]
+        assert g_full == g_near if g_full <= limit else g_near > limit

@@ -27,7 +27,8 @@ no_safe_proposal  the planner's status says no proposal passed its safety filter
 planner_timeout   a plan call took longer than planner_timeout_ms (wall time)
 
 The TTC, gap and collision checks call the metric functions on a one-step view of the state, so a
-takeover and the run's metrics use the same definitions.
+takeover and the run's metrics use the same definitions; the view holds only the road users near
+enough to matter (``near_slots``, an exact pre-filter), not every padded slot.
 """
 from __future__ import annotations
 
@@ -36,7 +37,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from cosim.closed_loop.yielding import CrosswalkYield, YieldRule
-from cosim.metrics import collision_matrix, lead_gap, min_ttc, min_ttc_pair
+from cosim.metrics import TTC_HORIZON_S, collision_matrix, lead_gap, min_ttc, min_ttc_pair
 from cosim.scenarios.schema import Takeover
 from driveirl.api import AgentKind, Agents, EgoState, Signal
 
@@ -84,12 +85,26 @@ class StepView:
     n_steps: int = 1
 
     @staticmethod
-    def of(ego: EgoState, agents: Agents) -> "StepView":
+    def of(ego: EgoState, agents: Agents, slots: np.ndarray | None = None) -> "StepView":
+        """The view of the agent ``slots`` (all when None), in that order."""
+        k = slice(None) if slots is None else slots
         return StepView(
             ego_xy=np.array([[ego.x, ego.y]]), ego_yaw=np.array([ego.yaw]), ego_v=np.array([ego.v]),
-            ego_length=ego.length, ego_width=ego.width, agents_xy=agents.xy[None], agents_yaw=agents.yaw[None],
-            agents_v=agents.v[None], agents_length=agents.length[None], agents_width=agents.width[None],
-            agents_valid=agents.valid[None], agents_kind=agents.kind[None])
+            ego_length=ego.length, ego_width=ego.width, agents_xy=agents.xy[k][None], agents_yaw=agents.yaw[k][None],
+            agents_v=agents.v[k][None], agents_length=agents.length[k][None], agents_width=agents.width[k][None],
+            agents_valid=agents.valid[k][None], agents_kind=agents.kind[k][None])
+
+
+def near_slots(ego: EgoState, agents: Agents, gap_m: float) -> np.ndarray:
+    """Slots of the valid agents that can matter to the collision, TTC and gap rules: the others
+    provably cannot touch the ego, meet it within the TTC horizon at constant speeds, or come
+    within ``gap_m`` [m] of its front (centres farther apart than the reachable distance plus
+    both half-diagonals). An exact pre-filter: the rules decide the same on these slots alone."""
+    half_ego = 0.5 * np.hypot(ego.length, ego.width)
+    reach = np.maximum((ego.v + np.abs(agents.v)) * TTC_HORIZON_S, gap_m) + half_ego \
+        + 0.5 * np.hypot(agents.length, agents.width)
+    d = np.hypot(agents.xy[:, 0] - ego.x, agents.xy[:, 1] - ego.y)
+    return np.flatnonzero(np.asarray(agents.valid, bool) & (d <= reach))
 
 
 def _who(agents: Agents, n: int) -> str:
@@ -120,15 +135,16 @@ class TakeoverMonitor:
         front_s = s.route_s + s.ego.length / 2.0
         red = self._red_light(s, front_s)
         cw = self._crosswalk(s) if c.crosswalk_yield else None
-        view = StepView.of(s.ego, s.agents)
-        gap = float(lead_gap(view)[0])
+        slots = near_slots(s.ego, s.agents, max(c.stall_clear_m, c.min_gap_m))  # view index j is slot slots[j]
+        view = StepView.of(s.ego, s.agents, slots)
+        gap = float(lead_gap(view)[0])  # exact below stall_clear_m; inf (also "clear") beyond
         self._update_timers(s, front_s, gap)
         if c.planner_error and s.planner_error:
             return "planner_error", s.planner_error
         if c.collision:
             front = collision_matrix(view)[1][0]
             if front.any():
-                return "collision", f"with {_who(s.agents, int(np.argmax(front)))}"
+                return "collision", f"with {_who(s.agents, int(slots[np.argmax(front)]))}"
         if c.red_light and red:
             return "red_light", red
         if cw is not None:
@@ -137,7 +153,7 @@ class TakeoverMonitor:
             ttc = min_ttc(view)[1]
             if ttc < c.ttc_s:
                 pair = min_ttc_pair(view)
-                who = f" with {_who(s.agents, pair[1])}" if pair is not None else ""
+                who = f" with {_who(s.agents, int(slots[pair[1]]))}" if pair is not None else ""
                 return "ttc", f"TTC {ttc:.1f} s < {c.ttc_s:g} s at {s.ego.v:.1f} m/s{who}"
         if c.min_gap_m > 0 and s.ego.v > GAP_MOVING_SPEED_MPS and gap < c.min_gap_m:
             return "gap", f"gap {gap:.2f} m < {c.min_gap_m:g} m at {s.ego.v:.1f} m/s"
