@@ -9,6 +9,8 @@ Pure Python + subprocess: nothing here imports libsumo/traci, so importing this 
 """
 from __future__ import annotations
 
+import copy
+import functools
 import os
 import shutil
 import subprocess
@@ -113,15 +115,22 @@ def build_all() -> list[Path]:
     return [build(name) for name in list_networks()]
 
 
-def network_files(name: str) -> NetworkFiles:
-    """The committed files of one network and its network.yaml metadata."""
+@functools.lru_cache(maxsize=32)
+def _read_meta(path: str, mtime_ns: int) -> dict:
+    """network.yaml parsed, once per file version (the strip's takes 0.1-0.7 s to parse, and
+    every run of a suite reads it)."""
     import yaml
 
+    return yaml.safe_load(Path(path).read_text()) or {}
+
+
+def network_files(name: str) -> NetworkFiles:
+    """The committed files of one network and its network.yaml metadata."""
     folder = _folder(name)
     meta_path = folder / "network.yaml"
     meta: dict[str, Any] = {}
     if meta_path.is_file():
-        meta = yaml.safe_load(meta_path.read_text()) or {}
+        meta = copy.deepcopy(_read_meta(str(meta_path), meta_path.stat().st_mtime_ns))
     net = folder / meta.get("net", f"{name}.net.xml")
     if not net.is_file():
         raise FileNotFoundError(f"{net} is missing: run `cosim networks build`")
