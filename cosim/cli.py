@@ -32,7 +32,7 @@ def check_writable_dir(path: Path, what: str) -> None:
 
 
 def _cmd_run(args) -> int:
-    from cosim.run import default_out_dir, run_scenario, summary_table
+    from cosim.run import ProgressLine, default_out_dir, run_scenario, summary_table
     from cosim.scenarios.schema import load_scenario
 
     overrides = {}
@@ -51,7 +51,7 @@ def _cmd_run(args) -> int:
         options["safety_filter"] = False
     out_dir = Path(args.out) if args.out else (Path(sc.outputs.dir) if sc.outputs.dir else default_out_dir(sc, planner))
     check_writable_dir(out_dir, "--out" if args.out else "the run folder")
-    record = run_scenario(sc, planner, options, out_dir, gui=args.gui)
+    record = run_scenario(sc, planner, options, out_dir, gui=args.gui, progress=ProgressLine())
     print(summary_table(record))
     print(f"wrote {out_dir}")
     return 0

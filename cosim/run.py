@@ -14,14 +14,16 @@ import datetime as _dt
 import hashlib
 import json
 import platform
+import sys
+import time
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 
 from cosim.reports.document import fmt
 from cosim.attribution import safety_events
 from cosim.metrics import compute_metrics
-from cosim.reports.run_report import write_report
 from cosim.closed_loop.runner import EXPERT, RunOutput, expert_reference, simulate
 from cosim.scenarios.schema import Scenario
 from driveirl.registry import make_planner
@@ -57,9 +59,11 @@ def _checkpoint_info(info: dict) -> dict:
 
 
 def run_scenario(sc: Scenario, planner: str, options: dict, out_dir: Path, gui: bool = False,
-                 expert_cache: Path | None = Path("results/cache/expert")) -> dict:
+                 expert_cache: Path | None = Path("results/cache/expert"),
+                 progress: Callable[[float, float, int], None] | None = None) -> dict:
     """Run, score against the expert, write the run folder; returns the metrics dict. The
-    planner is made first, so a bad one fails before any file or simulation."""
+    planner is made first, so a bad one fails before any file or simulation. ``progress``: see
+    :func:`cosim.closed_loop.runner.simulate` (:class:`ProgressLine` prints it)."""
     built = make_planner(planner, options) if planner != EXPERT else None
     out_dir.mkdir(parents=True, exist_ok=True)
     marker = out_dir / INCOMPLETE
@@ -69,7 +73,8 @@ def run_scenario(sc: Scenario, planner: str, options: dict, out_dir: Path, gui: 
         expert_log = expert_reference(sc, expert_cache)
         if sc.outputs.log:
             expert_log.save(out_dir / "expert_log.npz")
-    out: RunOutput = simulate(sc, planner, options, run_dir=out_dir, gui=gui, reference=expert_log, built=built)
+    out: RunOutput = simulate(sc, planner, options, run_dir=out_dir, gui=gui, reference=expert_log, built=built,
+                              progress=progress)
     # the expert is its own reference: L2 0 and progress ratio 1, as in the paper's Table 3
     metrics = compute_metrics(out.log, out.log if planner == EXPERT else expert_log, expert_run=planner == EXPERT)
     record = {
@@ -90,9 +95,28 @@ def run_scenario(sc: Scenario, planner: str, options: dict, out_dir: Path, gui: 
     if sc.outputs.log:
         out.log.save(out_dir / "log.npz")
     if sc.outputs.report:
+        from cosim.reports.run_report import write_report  # matplotlib: only when a report is written
+
         write_report(out_dir, record, out.log, expert_log, replay=sc.outputs.replay)
     marker.unlink()
     return record
+
+
+class ProgressLine:
+    """Prints a long run's progress to stderr, at most every ``every_s`` of wall time: simulated
+    time, real-time factor and takeovers so far (a short run prints nothing)."""
+
+    def __init__(self, every_s: float = 5.0, stream=None):
+        self.every_s, self.stream = every_s, stream if stream is not None else sys.stderr
+        self.t0 = self.last = time.perf_counter()
+
+    def __call__(self, t_s: float, duration_s: float, takeovers: int) -> None:
+        now = time.perf_counter()
+        if now - self.last < self.every_s:
+            return
+        self.last = now
+        print(f"  t {t_s:.0f} / {duration_s:.0f} s simulated, {t_s / (now - self.t0):.1f}x real time, "
+              f"{takeovers} takeover(s)", file=self.stream, flush=True)
 
 
 def takeover_summary(takeovers: list[dict], metrics: dict) -> dict:

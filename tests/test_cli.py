@@ -178,3 +178,17 @@ def test_a_variant_past_sumo_seed_range_is_a_scenario_error(tmp_path, capsys):
     assert main(["run", path, "--variant", str(2**31), "--out", str(tmp_path / "o")]) == 2
     err = capsys.readouterr().err.strip()
     assert path in err and "field 'seed'" in err and "2147483647" in err and "\n" not in err
+
+
+def test_a_long_run_prints_its_progress_a_short_one_nothing():
+    import io
+
+    from cosim.run import ProgressLine
+
+    out = io.StringIO()
+    line = ProgressLine(every_s=0.0, stream=out)
+    line(12.0, 720.0, 2)
+    assert out.getvalue().startswith("  t 12 / 720 s simulated, ") and out.getvalue().endswith("x real time, 2 takeover(s)\n")
+    quiet = io.StringIO()
+    ProgressLine(every_s=1e9, stream=quiet)(12.0, 720.0, 2)
+    assert quiet.getvalue() == ""

@@ -23,6 +23,7 @@ import math
 import time
 from dataclasses import dataclass, field
 from pathlib import Path
+from typing import Callable
 
 import numpy as np
 
@@ -74,11 +75,14 @@ def _signal_state(c: str) -> str:
 
 def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = None,
              run_dir: Path | None = None, gui: bool = False, socket: bool = False,
-             reference: RunLog | None = None, built: Planner | None = None) -> RunOutput:
+             reference: RunLog | None = None, built: Planner | None = None,
+             progress: Callable[[float, float, int], None] | None = None) -> RunOutput:
     """Run ``sc`` once in closed loop and return its log. No files besides SUMO's own.
     ``reference``: the expert run, handed to planners that take one (``set_reference``: the
     expert-projection oracle). ``built``: the planner already made from ``planner_name`` and
-    ``planner_options`` (``cosim run`` makes it before anything else, so a bad one fails first)."""
+    ``planner_options`` (``cosim run`` makes it before anything else, so a bad one fails first).
+    ``progress(t_s, duration_s, takeovers)`` is called after every step (simulated time since
+    the ego entered [s], the scenario's duration [s], takeovers so far)."""
     wall0 = time.perf_counter()
     files = network_files(sc.network)
     net_map = load_net_map(str(files.net))
@@ -204,6 +208,8 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
                 sim.move_ego(ego)
             sim.step()
             teleports += sim.tc.simulation.getStartingTeleportNumber()
+            if progress is not None:
+                progress(t + dt, sc.duration_s, len(takeovers))
         log = _to_log(rows, dt, ego, route, sim.names, sc.network)
     return RunOutput(log=log, end_reason=end_reason, events=events.records, plan_ms=plan_ms, planner_info=info,
                      teleports=teleports, wall_s=time.perf_counter() - wall0, takeovers=takeovers,
