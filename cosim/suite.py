@@ -464,32 +464,41 @@ def throughput(records: list[dict], wall_s: float) -> float:
 
 
 def bench_suite(path: str | Path, worker_counts: Iterable[int], out: Path) -> list[dict]:
-    """Suite throughput [simulated s per wall s] for each worker count (local backend).
+    """Suite throughput [simulated s per wall s] for each planner and worker count (local backend).
 
-    The expert references are computed once, untimed, and shared; each count then runs every
-    planner run of the suite from scratch (worker start-up included) into ``out/w<N>``.
+    The expert references are computed once, untimed, and shared. Then each planner's runs
+    alone (each planner measured on its own), for each worker count, from scratch (worker
+    start-up included) into ``out/<planner>/w<N>``. Simulated time counts from the ego's entry
+    (the warmup's wall time is in, its simulated time is not); runs write no report.
+    ``per_worker`` = sim_s_per_wall_s / workers; ``speedup`` is against the planner's first count.
     """
     suite, files = load_suite(path)
     out = Path(out)
-    experts, _ = make_tasks(suite, files, out / "shared")
+    experts, runs = make_tasks(suite, files, out / "shared")
     run_processes(experts, max(worker_counts), suite.run_timeout_s, lambda rec: None)
     rows = []
-    for n in worker_counts:
-        folder = out / f"w{n}"
-        folder.mkdir(parents=True, exist_ok=True)
-        (folder / "cache").mkdir(exist_ok=True)
-        link = folder / "cache" / "expert"
-        if not link.exists():
-            link.symlink_to((out / "shared" / "cache" / "expert").resolve())
-        _, runs = make_tasks(suite, files, folder)
-        records: list[dict] = []
-        t0 = time.perf_counter()
-        run_processes(runs, n, suite.run_timeout_s, records.append)
-        wall = time.perf_counter() - t0
-        rows.append({"workers": n, "runs": len(records), "errors": sum(r["status"] == "error" for r in records),
-                     "sim_s": round(sum(r.get("sim_s", 0.0) for r in records if r["status"] == "ok"), 1),
-                     "wall_s": round(wall, 2), "sim_s_per_wall_s": round(throughput(records, wall), 2)})
-    base = rows[0]["sim_s_per_wall_s"]
-    for r in rows:
-        r["speedup"] = round(r["sim_s_per_wall_s"] / base, 2) if base else None
+    for planner in dict.fromkeys(t["planner"] for t in runs):
+        mine = []
+        for n in worker_counts:
+            folder = out / planner / f"w{n}"
+            folder.mkdir(parents=True, exist_ok=True)
+            (folder / "cache").mkdir(exist_ok=True)
+            link = folder / "cache" / "expert"
+            if not link.exists():
+                link.symlink_to((out / "shared" / "cache" / "expert").resolve())
+            tasks = [t for t in make_tasks(suite, files, folder)[1] if t["planner"] == planner]
+            records: list[dict] = []
+            t0 = time.perf_counter()
+            run_processes(tasks, n, suite.run_timeout_s, records.append)
+            wall = time.perf_counter() - t0
+            rate = throughput(records, wall)
+            mine.append({"planner": planner, "workers": n, "runs": len(records),
+                         "errors": sum(r["status"] == "error" for r in records),
+                         "sim_s": round(sum(r.get("sim_s", 0.0) for r in records if r["status"] == "ok"), 1),
+                         "wall_s": round(wall, 2), "sim_s_per_wall_s": round(rate, 2),
+                         "per_worker": round(rate / n, 2)})
+        base = mine[0]["sim_s_per_wall_s"]
+        for r in mine:
+            r["speedup"] = round(r["sim_s_per_wall_s"] / base, 2) if base else None
+        rows += mine
     return rows

@@ -136,3 +136,15 @@ def test_bad_suites_are_one_line_errors(tmp_path, text, where, capsys):
     assert main(["suite", str(p), "--out", str(tmp_path / "x")]) == 2
     err = capsys.readouterr().err.strip()
     assert err.count("\n") == 0 and str(p) in err
+
+
+def test_bench_suite_measures_each_planner_on_its_own(tmp_path):
+    from cosim.suite import bench_suite
+
+    rows = bench_suite(TINY, [1], tmp_path)
+    assert [(r["planner"], r["workers"], r["runs"], r["errors"]) for r in rows] == [("idm", 1, 3, 0), ("constant_speed", 1, 3, 0)]
+    for r in rows:  # 3 runs of 10 s after the ego enters (the 5 s warmup not counted)
+        assert r["sim_s"] == pytest.approx(30.0, abs=0.5) and r["speedup"] == 1.0
+        assert r["per_worker"] == r["sim_s_per_wall_s"] == pytest.approx(r["sim_s"] / r["wall_s"], rel=0.02)
+    assert list((tmp_path / "idm" / "w1" / "runs").glob("**/metrics.json"))  # the runs are there ...
+    assert not list(tmp_path.glob("*/w1/runs/**/report.html"))  # ... without reports
