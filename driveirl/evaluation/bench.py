@@ -5,7 +5,9 @@ middle lane 0.5 m off its centreline (so every Dubins radius yields its own path
 ``n_agents`` road users at seeded random positions around it (about 1 in 8 a pedestrian on
 the sidewalks, the rest vehicles on the lanes, no overlaps), 1 s of ego history. The proposal
 grid is 5 Dubins radii x ceil(n_proposals / 5) accelerations evenly spaced over -5 .. +1.5
-m/s^2. Times the whole ``plan()`` call on ``threads`` torch threads after ``warmup`` calls.
+m/s^2. Times the whole ``plan()`` call on ``threads`` torch threads after ``warmup`` calls;
+also the first call alone (``first_call_ms``) and, before it, importing and building the planner
+(``import_and_build_s``: in a fresh process, as ``driveirl bench`` is, the start-up a run pays).
 """
 from __future__ import annotations
 
@@ -15,7 +17,6 @@ import time
 import warnings
 
 import numpy as np
-import torch
 
 from driveirl.api import AgentKind, Agents, EgoState, Lane, MapContext, PlannerInput, Route
 from driveirl.planning.generation import ProposalConfig
@@ -91,15 +92,18 @@ def bench_config(n_proposals: int, n_radii: int = 5) -> ProposalConfig:
 
 def run_bench(n_proposals: int = 150, n_agents: int = 40, iters: int = 200, warmup: int = 20,
               threads: int = 1, seed: int = 0, safety_filter: bool = True) -> dict:
+    inp, map_, route = synthetic_scene(n_agents, seed)
+    t_import = time.perf_counter()
     from driveirl.planning.planner import DriveIRLPlanner
 
-    torch.set_num_threads(int(threads))
-    inp, map_, route = synthetic_scene(n_agents, seed)
     with warnings.catch_warnings():
         warnings.simplefilter("ignore")
         planner = DriveIRLPlanner(proposal_cfg=bench_config(n_proposals),
-                                  safety_filter=safety_filter)
+                                  safety_filter=safety_filter, torch_threads=int(threads))
     planner.reset(map_, route)
+    t_first = time.perf_counter()
+    planner.plan(inp)
+    first_ms = (time.perf_counter() - t_first) * 1e3
     for _ in range(warmup):
         planner.plan(inp)
     totals, stages = [], {}
@@ -115,6 +119,8 @@ def run_bench(n_proposals: int = 150, n_agents: int = 40, iters: int = 200, warm
         "p50_ms": round(float(np.percentile(a, 50)), 3),
         "p99_ms": round(float(np.percentile(a, 99)), 3),
         "mean_ms": round(float(a.mean()), 3),
+        "first_call_ms": round(first_ms, 3),
+        "import_and_build_s": round(t_first - t_import, 3),
         "n_proposals": int(res.info["n_proposals"]),
         "n_safe": int(res.info["n_safe"]),
         "n_agents": int(n_agents),
