@@ -45,27 +45,71 @@ def project_to_polyline(points: np.ndarray, poly: np.ndarray, s: np.ndarray | No
     Returns (s_proj, lateral, heading): arc length of the foot point [m], signed lateral offset
     [m] (positive to the left of the direction of travel) and the segment heading [rad].
     Points beyond the ends are clamped to the end segments (lateral stays perpendicular).
+    The nearest segment wins, the first of equally near ones.
     """
     if s is None:
         s = arc_length(poly)
     p = np.asarray(points, dtype=float)
-    a = poly[:-1]  # (K-1, 2)
-    d = poly[1:] - a
-    seg_len2 = np.maximum(np.einsum("ij,ij->i", d, d), 1e-12)
-    rel = p[..., None, :] - a  # (..., K-1, 2)
-    u = np.clip(np.einsum("...ij,ij->...i", rel, d) / seg_len2, 0.0, 1.0)
-    foot = a + u[..., None] * d
-    dist2 = np.sum((p[..., None, :] - foot) ** 2, axis=-1)
-    k = np.argmin(dist2, axis=-1)
-    dk = d[k]
-    relk = np.take_along_axis(rel, k[..., None, None].repeat(2, -1), axis=-2)[..., 0, :]
-    uk = np.take_along_axis(u, k[..., None], axis=-1)[..., 0]
-    seg = np.sqrt(seg_len2[k])
-    s_proj = s[k] + uk * seg
-    cross = dk[..., 0] * relk[..., 1] - dk[..., 1] * relk[..., 0]
-    lateral = cross / seg
-    heading = np.arctan2(dk[..., 1], dk[..., 0])
-    return s_proj, lateral, heading
+    px, py = p[..., 0].reshape(-1, 1), p[..., 1].reshape(-1, 1)  # (N, 1)
+    seg = _Segments(poly)
+    k, u = _nearest(px, py, seg.x[None], seg.y[None], seg.dx[None], seg.dy[None], seg.l2[None])
+    return tuple(v.reshape(p.shape[:-1]) for v in seg.pose(px[:, 0], py[:, 0], k, u, s))
+
+
+def project_to_polylines(point: np.ndarray, polys: list[np.ndarray], arcs: list[np.ndarray]):
+    """Project one point (2,) onto each of n polylines polys[i] (K_i, 2) with arc lengths
+    arcs[i] (K_i,): (s_proj, lateral, heading), each (n,), as :func:`project_to_polyline` per
+    polyline."""
+    n, m = len(polys), max(len(c) for c in polys) - 1  # polylines, most segments
+    a, b = np.full((2, n, m, 2), 1e30)  # padding: zero-length segments far away, never nearest
+    s = np.zeros((n, m))
+    for i, (c, si) in enumerate(zip(polys, arcs)):
+        a[i, : len(c) - 1], b[i, : len(c) - 1], s[i, : len(c) - 1] = c[:-1], c[1:], si[:-1]
+    seg = _Segments(a.reshape(-1, 2), b.reshape(-1, 2))
+    px, py = np.full((n, 1), float(point[0])), np.full((n, 1), float(point[1]))
+    k, u = _nearest(px, py, *(v.reshape(n, m) for v in (seg.x, seg.y, seg.dx, seg.dy, seg.l2)))
+    return seg.pose(px[:, 0], py[:, 0], k + m * np.arange(n), u, s.reshape(-1))
+
+
+class _Segments:
+    """Segments a -> b of a polyline (or any), as flat arrays: start x, y [m], direction dx, dy
+    [m] and squared length l2 [m^2] (at least 1e-12)."""
+
+    def __init__(self, a: np.ndarray, b: np.ndarray | None = None):
+        if b is None:  # the polyline a (K, 2)
+            a, b = a[:-1], a[1:]
+        self.x, self.y = np.ascontiguousarray(a.T)
+        self.dx, self.dy = b[:, 0] - self.x, b[:, 1] - self.y
+        self.l2 = np.maximum(self.dx * self.dx + self.dy * self.dy, 1e-12)
+
+    def pose(self, px, py, k, u, s):
+        """(s_proj, lateral, heading) of points (N,) at u (N,) along their segments k (N,);
+        s: arc length [m] at each segment's start."""
+        dx, dy = self.dx[k], self.dy[k]
+        length = np.sqrt(self.l2[k])
+        lateral = (dx * (py - self.y[k]) - dy * (px - self.x[k])) / length
+        return s[k] + u * length, lateral, np.arctan2(dy, dx)
+
+
+def _nearest(px, py, ax, ay, dx, dy, l2):
+    """The nearest of the segments a + u d, u in [0, 1] (arrays broadcasting to (N, W)) to
+    points (N, 1): its column (N,) (the first of equally near ones) and its u (N,)."""
+    relx, rely = px - ax, py - ay
+    u = relx * dx
+    u += rely * dy
+    u /= l2
+    np.minimum(np.maximum(u, 0.0, out=u), 1.0, out=u)
+    ex = dx * u
+    ex += ax
+    np.subtract(px, ex, out=ex)
+    ex *= ex
+    ey = dy * u
+    ey += ay
+    np.subtract(py, ey, out=ey)
+    ey *= ey
+    ex += ey
+    j = np.argmin(ex, axis=1)
+    return j, u[np.arange(j.size), j]
 
 
 def interpolate_polyline(poly: np.ndarray, s: np.ndarray, s_query: np.ndarray):
@@ -124,10 +168,10 @@ def _mod2pi(a: float) -> float:
     return a % _TWO_PI
 
 
-def _dubins_word(word: str, a: float, b: float, d: float):
-    """Normalised segment lengths (t, p, q) [rad or units of r] of one word, None if infeasible."""
-    sa, sb, ca, cb = math.sin(a), math.sin(b), math.cos(a), math.cos(b)
-    cab = math.cos(a - b)
+def _dubins_word(word: str, a: float, b: float, d: float, trig: tuple):
+    """Normalised segment lengths (t, p, q) [rad or units of r] of one word, None if infeasible;
+    trig: sin a, sin b, cos a, cos b, cos(a - b)."""
+    sa, sb, ca, cb, cab = trig
     if word == "LSL":
         p2 = 2.0 + d * d - 2.0 * cab + 2.0 * d * (sa - sb)
         if p2 < 0:
@@ -191,28 +235,42 @@ class DubinsPath:
 
     def turning(self) -> float:
         """Total absolute heading change [rad] along the path."""
-        return float(np.sum(np.abs(self.curvatures) * self.lengths))
+        return sum(abs(_SEG_SIGN[c]) / self.radius * ll for c, ll in zip(self.word, self.lengths.tolist()))
+
+    def segments(self) -> np.ndarray:
+        """(3, 5): per segment its start pose x [m], y [m], yaw [rad], curvature [1/m] and start
+        arc length [m]."""
+        x, y, th = self.start.tolist()
+        rows, s = [], 0.0
+        for c, ll in zip(self.word, self.lengths.tolist()):
+            k = _SEG_SIGN[c] / self.radius
+            rows.append((x, y, th, k, s))
+            x, y, th = _advance_scalar(x, y, th, k, ll)
+            s += ll
+        return np.array(rows)
 
     def sample(self, s: np.ndarray):
         """Poses at arc lengths s (K,) [m] (clamped to [0, length]): xy (K, 2), yaw (K,)."""
-        s = np.clip(np.asarray(s, dtype=float), 0.0, self.length)
-        k = self.curvatures
-        # start pose of each segment
-        x, y, th = (float(v) for v in self.start)
-        starts = []
-        for kk, ll in zip(k.tolist(), self.lengths.tolist()):
-            starts.append((x, y, th))
-            x, y, th = _advance_scalar(x, y, th, kk, ll)
-        bounds = np.concatenate([[0.0], np.cumsum(self.lengths)])
-        seg = np.clip(np.searchsorted(bounds, s, side="right") - 1, 0, 2)
-        st = np.array(starts)[seg]  # (K, 3)
-        ds = s - bounds[seg]
-        xs, ys, ths = _advance(st[:, 0], st[:, 1], st[:, 2], k[seg], ds)
-        return np.stack([xs, ys], axis=-1), ths
+        return sample_dubins([self], [s])
 
     def end_pose(self) -> np.ndarray:
         xy, yaw = self.sample(np.array([self.length]))
         return np.array([xy[0, 0], xy[0, 1], yaw[0]])
+
+
+def sample_dubins(paths: list[DubinsPath], s: list[np.ndarray]):
+    """Poses of several Dubins paths at their arc lengths s[i] (K_i,) [m] (clamped to [0, length]),
+    concatenated: xy (sum K_i, 2), yaw (sum K_i,)."""
+    seg = np.concatenate([p.segments() for p in paths])  # (3 n, 5)
+    n = [len(si) for si in s]
+    first = np.repeat(np.arange(0, 3 * len(paths), 3), n)  # (K,) row of each sample's path
+    sq = np.concatenate([np.asarray(si, dtype=float) for si in s])
+    length = np.repeat([p.length for p in paths], n)
+    sq = np.minimum(np.maximum(sq, 0.0), length)
+    row = first + (sq >= seg[first + 1, 4]) + (sq >= seg[first + 2, 4])  # segment of each sample
+    x, y, th, k, s0 = seg[row].T
+    xs, ys, ths = _advance(x, y, th, k, sq - s0)
+    return np.stack([xs, ys], axis=-1), ths
 
 
 def _advance_scalar(x: float, y: float, th: float, k: float, ds: float):
@@ -224,19 +282,15 @@ def _advance_scalar(x: float, y: float, th: float, k: float, ds: float):
 
 
 def _advance(x, y, th, k, ds):
-    """Pose after travelling ds [m] with constant curvature k [1/m] (k may be 0); vectorised."""
-    x, y, th, k, ds = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (x, y, th, k, ds)))
+    """Pose (x, y, yaw) after travelling ds [m] with constant curvature k [1/m] (k may be 0)
+    from (x, y, th); arrays of one shape."""
     th1 = th + k * ds
     straight = np.abs(k) < 1e-12
     ks = np.where(straight, 1.0, k)
-    xa = x + (np.sin(th1) - np.sin(th)) / ks
-    ya = y - (np.cos(th1) - np.cos(th)) / ks
-    xs = x + ds * np.cos(th)
-    ys = y + ds * np.sin(th)
-    out = (np.where(straight, xs, xa), np.where(straight, ys, ya), th1)
-    if out[0].ndim == 0:
-        return tuple(float(v) for v in out)
-    return out
+    s0, c0 = np.sin(th), np.cos(th)
+    xs = np.where(straight, x + ds * c0, x + (np.sin(th1) - s0) / ks)
+    ys = np.where(straight, y + ds * s0, y - (np.cos(th1) - c0) / ks)
+    return xs, ys, th1
 
 
 def dubins_shortest(start, goal, radius: float, words=_DUBINS_WORDS) -> DubinsPath:
@@ -249,9 +303,10 @@ def dubins_shortest(start, goal, radius: float, words=_DUBINS_WORDS) -> DubinsPa
     theta = _mod2pi(math.atan2(dy, dx)) if d > 1e-12 else 0.0
     a = _mod2pi(th0 - theta)
     b = _mod2pi(th1 - theta)
+    trig = (math.sin(a), math.sin(b), math.cos(a), math.cos(b), math.cos(a - b))
     best, best_len = None, np.inf
     for w in words:
-        res = _dubins_word(w, a, b, d)
+        res = _dubins_word(w, a, b, d, trig)
         if res is None:
             continue
         tot = res[0] + res[1] + res[2]
@@ -269,33 +324,59 @@ def project_near(points: np.ndarray, poly: np.ndarray, s: np.ndarray, s_guess: n
 
     Only the segments within ``window`` [m] of s_guess (in arc length) are considered, which
     makes it O(points x window) instead of O(points x K). Returns (s_proj, lateral, heading)
-    like :func:`project_to_polyline`.
+    like :func:`project_to_polyline` (the nearest segment, the first of equally near ones).
     """
     p = np.asarray(points, dtype=float)
+    shape = p.shape[:-1]
+    px, py = p[..., 0].reshape(-1, 1), p[..., 1].reshape(-1, 1)  # (N, 1)
     K = len(s)
-    spacing = max(float(np.min(np.diff(s))) if K > 1 else 1.0, 1e-3)
-    w = int(np.ceil(window / spacing)) + 1
-    w = min(w, K - 1)
-    k0 = np.clip(np.searchsorted(s, s_guess, side="right") - 1 - w, 0, max(K - 1 - 2 * w, 0))
-    offs = np.arange(min(2 * w, K - 1))
-    kk = k0[..., None] + offs  # (..., W) segment indices
-    a = poly[kk]  # (..., W, 2)
-    d = poly[kk + 1] - a
-    seg_len2 = np.maximum(np.sum(d * d, axis=-1), 1e-12)
-    rel = p[..., None, :] - a
-    u = np.clip(np.sum(rel * d, axis=-1) / seg_len2, 0.0, 1.0)
-    foot = a + u[..., None] * d
-    dist2 = np.sum((p[..., None, :] - foot) ** 2, axis=-1)
-    j = np.argmin(dist2, axis=-1)[..., None]
-    kj = np.take_along_axis(kk, j, axis=-1)[..., 0]
-    uj = np.take_along_axis(u, j, axis=-1)[..., 0]
-    dj = poly[kj + 1] - poly[kj]
-    relj = p - poly[kj]
-    seg = np.sqrt(np.maximum(np.sum(dj * dj, axis=-1), 1e-12))
-    s_proj = s[kj] + uj * seg
-    lateral = (dj[..., 0] * relj[..., 1] - dj[..., 1] * relj[..., 0]) / seg
-    heading = np.arctan2(dj[..., 1], dj[..., 0])
-    return s_proj, lateral, heading
+    w = min(int(np.ceil(window / _min_spacing(s))) + 1, K - 1)
+    W = min(2 * w, K - 1)  # segments searched per point
+    g = np.asarray(s_guess, dtype=float)
+    k0 = np.searchsorted(s, (g if g.shape == shape else np.broadcast_to(g, shape)).reshape(-1), side="right")
+    k0 -= 1 + w
+    np.minimum(np.maximum(k0, 0, out=k0), max(K - 1 - 2 * w, 0), out=k0)  # (N,) first segment searched
+    lo, hi = int(k0.min(initial=0)), int(k0.max(initial=0)) + W  # the segments any window reaches
+    seg = _Segments(poly[lo:hi + 1])
+    k0 -= lo
+    j, u = _nearest(px, py, *(_windows(a, W)[k0] for a in (seg.x, seg.y, seg.dx, seg.dy, seg.l2)))
+    return tuple(v.reshape(shape) for v in seg.pose(px[:, 0], py[:, 0], k0 + j, u, s[lo:]))
+
+
+def guess_segment_distance(points: np.ndarray, poly: np.ndarray, s: np.ndarray,
+                           s_guess: np.ndarray) -> np.ndarray:
+    """Distance (...) [m] from points (..., 2) to the segment of a polyline (K, 2) at arc
+    length s_guess (...) [m] (the first / last segment beyond the ends).
+
+    That segment is inside every window of :func:`project_near`, so the segment it matches is
+    at most this far and its |lateral| is at most this (up to rounding): a cheap upper bound.
+    """
+    p = np.asarray(points, dtype=float)
+    k = np.minimum(np.maximum(np.searchsorted(s, s_guess, side="right") - 1, 0), len(s) - 2)
+    ax, ay = poly[k, 0], poly[k, 1]
+    dx, dy = poly[k + 1, 0] - ax, poly[k + 1, 1] - ay
+    relx, rely = p[..., 0] - ax, p[..., 1] - ay
+    u = np.minimum(np.maximum((relx * dx + rely * dy) / np.maximum(dx * dx + dy * dy, 1e-12), 0.0), 1.0)
+    return np.hypot(p[..., 0] - (ax + u * dx), p[..., 1] - (ay + u * dy))
+
+
+def _windows(a: np.ndarray, n: int) -> np.ndarray:
+    """(len(a) - n + 1, n) view of a contiguous 1-D array a: row i is a[i:i + n]."""
+    return np.ndarray((a.size - n + 1, n), a.dtype, a, 0, (a.itemsize, a.itemsize))
+
+
+_SPACING: tuple = (None, 1.0)  # (arc lengths array, its spacing) of the last call
+
+
+def _min_spacing(s: np.ndarray) -> float:
+    """Smallest vertex spacing [m] of arc lengths s (K,), at least 1e-3 (1 for one vertex);
+    remembered for the last array (routes are immutable)."""
+    global _SPACING
+    last, spacing = _SPACING
+    if last is not s:
+        spacing = max(float(np.min(np.diff(s))) if len(s) > 1 else 1.0, 1e-3)
+        _SPACING = (s, spacing)
+    return spacing
 
 
 def to_box_frame(xy, yaw, pts: np.ndarray) -> np.ndarray:

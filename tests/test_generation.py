@@ -178,3 +178,11 @@ def test_hold_profiles_accelerate_then_hold():
     assert s[1, -1] == pytest.approx(10 * 3 + 0.5 * 9 + 13.0 * 5.0)
     ids = np.flatnonzero((t >= 0))
     assert np.all(np.diff(s[:, ids], axis=1) >= -1e-12)
+
+
+def test_linspace_helper_is_numpy_linspace():
+    from driveirl.planning.generation import _linspace
+
+    rng = np.random.default_rng(9)
+    for stop, n in [(0.0, 1), (1.0, 1), (12.345, 50)] + [(float(rng.uniform(0, 200)), int(rng.integers(1, 900))) for _ in range(200)]:
+        assert np.array_equal(_linspace(stop, n), np.linspace(0.0, stop, n + 1))

@@ -7,9 +7,12 @@ from driveirl.geometry import (
     box_separation,
     boxes_overlap,
     dubins_shortest,
+    guess_segment_distance,
     project_near,
     project_to_polyline,
+    project_to_polylines,
     resample,
+    sample_dubins,
     wrap_angle,
 )
 
@@ -76,3 +79,109 @@ def test_box_separation_agrees_with_sat():
     assert np.array_equal(o, sep <= 0.0)
     # axis-aligned: separation is the exact gap
     assert box_separation(10.0, 0.0, 0.0, 2.0, 1.0, 0.0, 2.0, 1.0) == pytest.approx(6.0)
+
+
+def _curve():
+    t = np.linspace(0, 3 * np.pi, 200)
+    return resample(np.stack([20 * t, 10 * np.sin(t)], axis=1), 0.5)
+
+
+def _u_turn(r=4.0):
+    """Two parallel legs 2 r apart joined by a half circle: x from 0 to 40 at y = 0 and back at y = 2 r."""
+    th = np.linspace(-np.pi / 2, np.pi / 2, 60)
+    return resample(np.concatenate([np.stack([np.linspace(0, 40, 80), np.zeros(80)], 1),
+                                    np.stack([40 + r * np.cos(th), r + r * np.sin(th)], 1),
+                                    np.stack([np.linspace(40, 0, 80), np.full(80, 2 * r)], 1)]), 0.5)
+
+
+@pytest.mark.parametrize("poly", [_curve(), _u_turn()], ids=["curve", "u_turn"])
+def test_project_near_with_a_window_over_everything_is_the_full_projection(poly):
+    s = arc_length(poly)
+    rng = np.random.default_rng(3)
+    pts = rng.uniform(poly.min(0) - 5, poly.max(0) + 5, (40, 30, 2))
+    pts[0, :5] = poly[:5]  # on vertices: equally near segments, the first wins in both
+    full = project_to_polyline(pts, poly, s)
+    near = project_near(pts, poly, s, rng.uniform(0, s[-1], (40, 30)), 2 * s[-1])
+    for a, b in zip(full, near):
+        assert a.shape == b.shape == (40, 30)
+        np.testing.assert_array_equal(a, b)
+
+
+def test_project_near_stays_on_the_leg_of_its_guess_in_a_u_turn():
+    poly = _u_turn(r=4.0)
+    s = arc_length(poly)
+    p = np.array([20.0, 3.0])  # 3 m left of the outbound leg, 5 m right of the return leg
+    s_out, lat_out, hd_out = project_near(p, poly, s, np.asarray(20.0), 8.0)
+    assert float(s_out) == pytest.approx(20.0) and float(lat_out) == pytest.approx(3.0)
+    assert float(hd_out) == pytest.approx(0.0)
+    s_back, lat_back, _ = project_near(p, poly, s, np.asarray(s[-1] - 20.0), 8.0)
+    assert float(s_back) == pytest.approx(s[-1] - 20.0, abs=1e-6) and float(lat_back) == pytest.approx(5.0)
+    s_full, lat_full, _ = project_to_polyline(p, poly, s)  # the nearer leg
+    assert float(s_full) == pytest.approx(20.0) and float(lat_full) == pytest.approx(3.0)
+
+
+@pytest.mark.parametrize("poly", [_curve(), _u_turn()], ids=["curve", "u_turn"])
+def test_project_near_agrees_with_the_full_projection_near_the_guess(poly):
+    s = arc_length(poly)
+    rng = np.random.default_rng(4)
+    idx = rng.integers(0, len(poly), 500)
+    pts = poly[idx] + rng.normal(0, 0.7, (500, 2))  # nearer its own stretch than any other
+    s_near, lat_near, hd_near = project_near(pts, poly, s, s[idx] + rng.uniform(-3, 3, 500), 8.0)
+    s_full, lat_full, hd_full = project_to_polyline(pts, poly, s)
+    np.testing.assert_array_equal(s_near, s_full)
+    np.testing.assert_array_equal(lat_near, lat_full)
+    np.testing.assert_array_equal(hd_near, hd_full)
+
+
+def test_guess_segment_distance_bounds_the_windowed_lateral():
+    rng = np.random.default_rng(5)
+    for poly in (_curve(), _u_turn()):
+        s = arc_length(poly)
+        pts = rng.uniform(poly.min(0) - 5, poly.max(0) + 5, (3000, 2))
+        guess = rng.uniform(-10, s[-1] + 10, 3000)  # also beyond both ends
+        bound = guess_segment_distance(pts, poly, s, guess)
+        for window in (0.1, 3.0, 8.0, 30.0):
+            _, lat, _ = project_near(pts, poly, s, guess, window)
+            assert np.all(np.abs(lat) <= bound + 1e-9)
+    # straight line: the distance to the segment at the guess, clamped to its ends
+    line = resample(np.array([[0.0, 0.0], [10.0, 0.0]]), 1.0)
+    d = guess_segment_distance(np.array([[2.5, 3.0], [2.5, 3.0], [12.0, 0.0]]), line, arc_length(line),
+                               np.array([2.2, 6.5, 50.0]))
+    np.testing.assert_allclose(d, [3.0, np.hypot(3.5, 3.0), 2.0])
+
+
+def test_project_to_polylines_is_project_to_polyline_per_polyline():
+    rng = np.random.default_rng(6)
+    polys = [_curve(), _u_turn(), np.array([[0.0, 0.0], [1.0, 0.0]]), np.array([[5.0, 5.0], [5.0, 5.0], [6.0, 7.0]])]
+    arcs = [arc_length(c) for c in polys]
+    for _ in range(50):
+        p = rng.uniform(-10, 60, 2)
+        got = project_to_polylines(p, polys, arcs)
+        for i, (c, s) in enumerate(zip(polys, arcs)):
+            want = project_to_polyline(p, c, s)
+            assert [float(g[i]) for g in got] == [float(w) for w in want]
+
+
+def test_sample_dubins_concatenates_the_paths_samples():
+    rng = np.random.default_rng(7)
+    paths = [dubins_shortest(rng.uniform(-10, 10, 3), rng.uniform(-10, 10, 3), r) for r in (3.0, 6.0, 12.0)]
+    s = [np.linspace(-1.0, p.length + 1.0, 17 + 3 * i) for i, p in enumerate(paths)]
+    xy, yaw = sample_dubins(paths, s)
+    assert xy.shape == (sum(len(x) for x in s), 2) and yaw.shape == (len(xy),)
+    i = 0
+    for p, si in zip(paths, s):
+        pxy, pyaw = p.sample(si)
+        np.testing.assert_array_equal(xy[i:i + len(si)], pxy)
+        np.testing.assert_array_equal(yaw[i:i + len(si)], pyaw)
+        i += len(si)
+
+
+def test_dubins_segments_start_poses():
+    # LSL of radius 2: a quarter turn left, 3 m straight north, a quarter turn left
+    p = dubins_shortest((0.0, 0.0, 0.0), (0.0, 7.0, np.pi), 2.0)
+    assert p.word == "LSL"
+    np.testing.assert_allclose(p.lengths, [np.pi, 3.0, np.pi], atol=1e-9)
+    np.testing.assert_allclose(p.segments(), [[0.0, 0.0, 0.0, 0.5, 0.0],
+                                             [2.0, 2.0, np.pi / 2, 0.0, np.pi],
+                                             [2.0, 5.0, np.pi / 2, 0.5, np.pi + 3.0]], atol=1e-9)
+    assert p.turning() == pytest.approx(np.pi)

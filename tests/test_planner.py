@@ -218,3 +218,31 @@ def test_config_options_may_be_mappings_as_read_from_json():
         DriveIRLPlanner(safety_cfg={"brake": 3.5})
     with pytest.raises(TypeError, match="safety_cfg must be a mapping"):
         DriveIRLPlanner(safety_cfg=3.5)
+
+
+@pytest.mark.parametrize("margin", [1.0, 0.3, 0.0, -0.2])
+def test_route_keeping_is_the_rule_on_every_sampled_point(margin):
+    # _keep_to_route projects only the points its distance bound does not clear: the same
+    # verdicts as projecting every 0.5 s point, on stray-heavy rejoin paths around a U-turn
+    from driveirl.geometry import project_near
+    from driveirl.planning.generation import generate
+    from driveirl.planning.planner import _narrow
+
+    m, r = _u_turn_route()
+    rng = np.random.default_rng(8)
+    pl = DriveIRLPlanner(scorer=fastest, route_margin_m=margin)
+    dropped = 0
+    for y, yaw in ((40.0, 1.2), (49.0, 2.2), (20.0, 1.0), (45.0, np.pi / 2)):
+        ego = EgoState(t=0.0, x=float(rng.uniform(-2, 2)), y=y, yaw=yaw, v=6.0, a=0.0, steering=0.0)
+        s_hint = pl._track_route(r, ego)
+        props = generate(ego, r, pl.proposal_cfg, s_hint=s_hint)
+        safe = rng.random(props.n) < 0.9
+        _, lat, _ = project_near(props.xy[:, ::5], r.centerline, r.s, s_hint + props.s[:, ::5], 8.0)
+        lat = np.abs(lat)
+        want = safe.copy()
+        n_want = _narrow(want, lat.max(axis=1) <= lat[:, 0] + margin)
+        got = safe.copy()
+        assert pl._keep_to_route(r, props, s_hint, got) == n_want
+        assert np.array_equal(got, want)
+        dropped += n_want
+    assert (dropped > 0) == (margin >= 0)  # a negative margin keeps none: nothing is dropped

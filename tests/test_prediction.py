@@ -194,3 +194,35 @@ def test_long_vehicle_entering_a_curve_keeps_its_rear_in_lane():
     rear_right = corners[:, 2]
     on_a = rear_right[:, 0] <= 100.0  # still beside lane A (y = 0 centre, 3.5 m wide)
     assert np.all(rear_right[on_a, 1] >= -1.25 - 1e-6)
+
+
+def test_lane_path_cache_is_shared_by_maps_of_one_lane_graph():
+    import dataclasses
+
+    from driveirl.api import Signal
+
+    m = make_map()
+    cache = LanePathCache()
+    a = cache.get(m, 0, 3)
+    assert a.lanes == (0, 1)
+    step = dataclasses.replace(m, signals=(Signal("s", np.array([50.0, 0.0]), "r"),))  # a new map per step
+    assert cache.get(step, 0, 3) is a
+    other = make_map()  # equal lanes, other objects: built anew
+    assert cache.get(other, 0, 3) is not a
+
+
+def test_idm_free_road_stopped_and_closing_on_the_ego():
+    from driveirl.planning.prediction import _idm
+
+    cfg = PredictionConfig()
+    v0 = np.array([0.0, 0.0, 10.0])
+    g0 = np.array([1e6, 1e6, 30.0])  # free road, free road, 30 m behind the ego
+    lead = np.array([3, 3, 3])  # index M = 3: the ego
+    a_hi = np.array([cfg.accel_max, 0.0, cfg.accel_max])  # the second may not speed up
+    D, V = _idm(g0, lead, v0, np.full(3, 15.0), a_hi, 0.0, 0.2, 40, cfg)
+    assert D.shape == V.shape == (41, 3)
+    assert V[1, 0] == pytest.approx(cfg.accel_max * 0.2, rel=1e-6)  # from rest at accel_max
+    assert np.all(np.diff(V[:, 0]) > 0) and V[-1, 0] < 15.0
+    assert np.all(D[:, 1] == 0.0) and np.all(V[:, 1] == 0.0)
+    assert V[-1, 2] < 0.5 and D[-1, 2] < 30.0 - cfg.min_gap + 0.5  # stops behind the ego
+    np.testing.assert_allclose(np.diff(D, axis=0), 0.1 * (V[1:] + V[:-1]))  # trapezoidal distance

@@ -37,12 +37,13 @@ horizon at 0.1 s (81 samples incl. t = 0).
 """
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
 
 from driveirl.api import EgoState, Route
-from driveirl.geometry import dubins_shortest, project_near, project_to_polyline, wrap_angle
+from driveirl.geometry import dubins_shortest, project_near, project_to_polyline, sample_dubins, wrap_angle
 from driveirl.planning.proposals import ProposalSet
 
 _DEFAULT_ACCELS = tuple(float(a) for a in np.round(np.arange(-5.0, 1.5 + 1e-9, 0.25), 2))
@@ -170,9 +171,9 @@ def speed_profiles(v0: float, accels: np.ndarray, t: np.ndarray, v_max: float,
     t = np.asarray(t, dtype=float)[None, :]  # (1, T)
     v0 = max(float(v0), 0.0)
     upper = max(float(v_max), v0)
-    # time at which the profile hits its clamp (inf when a == 0)
-    with np.errstate(divide="ignore", invalid="ignore"):
-        tb = np.where(a > 0, (upper - v0) / a, np.where(a < 0, v0 / -a, np.inf))
+    tb = np.full(a.shape, np.inf)  # time at which the profile hits its clamp (inf when a == 0)
+    np.divide(upper - v0, a, out=tb, where=a > 0)
+    np.divide(v0, -a, out=tb, where=a < 0)
     vb = np.where(a > 0, upper, 0.0)
     if hold is not None:
         th = np.asarray(hold, dtype=float)[:, None]
@@ -181,10 +182,16 @@ def speed_profiles(v0: float, accels: np.ndarray, t: np.ndarray, v_max: float,
         vb = np.where(early, v0 + a * np.where(np.isfinite(th), th, 0.0), vb)
     tbf = np.where(np.isfinite(tb), tb, 0.0)
     sb = v0 * tbf + 0.5 * a * tbf ** 2
-    before = t < tb
-    s = np.where(before, v0 * t + 0.5 * a * t * t, sb + vb * (t - tbf))
-    v = np.where(before, v0 + a * t, vb)
-    acc = np.where(before, a, 0.0) * np.ones_like(t)
+    after = t >= tb  # (A, T) clamped (or holding)
+    s = 0.5 * a * t  # v0 t + a t^2 / 2 before, sb + vb (t - tbf) after
+    s *= t
+    s += v0 * t
+    np.copyto(s, vb * (t - tbf) + sb, where=after)
+    v = a * t
+    v += v0
+    np.copyto(v, vb, where=after)
+    acc = np.zeros(after.shape)
+    np.copyto(acc, a, where=~after)
     return s, v, acc
 
 
@@ -212,10 +219,11 @@ def _centerline_path(route, hd_route, s_from, start_xy, start_heading, s_needed,
     xy = np.concatenate([start_xy[None, :], cw], axis=0)
     # route headings are unwrapped already: shift them next to the start heading
     if len(hw):
-        hw = hw + 2.0 * np.pi * np.round((start_heading - hw[0]) / (2.0 * np.pi))
+        hw = hw + 2.0 * math.pi * round((start_heading - float(hw[0])) / (2.0 * math.pi))
     hd = np.concatenate([[start_heading], hw])
-    seg = np.sqrt(np.sum(np.diff(xy, axis=0) ** 2, axis=1))
-    s = prefix_len + np.concatenate([[0.0], np.cumsum(seg)])
+    d = xy[1:] - xy[:-1]
+    d *= d
+    s = prefix_len + np.concatenate([[0.0], np.cumsum(np.sqrt(d[:, 0] + d[:, 1]))])
     if s[-1] < s_needed:  # extend straight beyond the route's end
         h_end = hd[-1]
         extra = s_needed - s[-1] + 1.0
@@ -228,6 +236,37 @@ def _centerline_path(route, hd_route, s_from, start_xy, start_heading, s_needed,
     return xy, s, hd
 
 
+def _wrap(a: float) -> float:
+    """Scalar :func:`wrap_angle` [rad]."""
+    return (a + math.pi) % (2.0 * math.pi) - math.pi
+
+
+def _join(ego: EgoState, route: Route, hd_route: np.ndarray, r: float, s0: float, lat: float,
+          herr: float, cfg: ProposalConfig):
+    """The shortest Dubins path of radius r [m] from the ego to the route that does not loop
+    (see the module doc): (route arc of the join [m], join point (2,) [m], route heading there
+    [rad], DubinsPath)."""
+    s_end = float(route.s[-1])
+    L = max(cfg.join_min_m, 2.0 * math.sqrt(r * abs(lat)) + r * abs(herr))
+    for _ in range(12):
+        sj = min(s0 + L, s_end)
+        gxy = np.array([np.interp(sj, route.s, route.centerline[:, 0]),
+                        np.interp(sj, route.s, route.centerline[:, 1])])
+        gh = float(np.interp(sj, route.s, hd_route))
+        dp = dubins_shortest((ego.x, ego.y, ego.yaw), (gxy[0], gxy[1], gh), r)
+        if dp.turning() <= abs(herr) + math.pi or sj >= s_end:
+            break
+        L *= 1.25
+    return sj, gxy, gh, dp
+
+
+def _linspace(stop: float, n: int) -> np.ndarray:
+    """np.linspace(0, stop, n + 1) (the same values), without its overhead."""
+    out = np.arange(n + 1) * (stop / n)
+    out[-1] = stop
+    return out
+
+
 def build_paths(ego: EgoState, route: Route, cfg: ProposalConfig, s_needed: float,
                 s0: float | None = None, lat: float | None = None) -> list[Path]:
     """The ego's paths back to the route: one per radius, or the centreline when on it.
@@ -238,39 +277,27 @@ def build_paths(ego: EgoState, route: Route, cfg: ProposalConfig, s_needed: floa
     if s0 is None or lat is None:
         s0, lat, _ = ego_route_s(route, ego.x, ego.y)
     h0 = float(np.interp(s0, route.s, hd_route))
-    herr = float(wrap_angle(ego.yaw - h0))
+    herr = _wrap(ego.yaw - h0)
     if abs(lat) < cfg.on_route_tol_m and abs(herr) < cfg.on_route_tol_rad:
         # the centreline from the ego's projection on, headings continuous with the ego yaw
         xy, s, hd = _centerline_path(route, hd_route, s0, np.array([ego.x, ego.y]), ego.yaw,
                                      s_needed)
         return [Path(xy, s, hd, np.inf, 0.0, s0)]
 
-    paths = []
-    s_end = float(route.s[-1])
-    for r in cfg.radii:
-        r = max(float(r), cfg.r_min)
-        L = max(cfg.join_min_m, 2.0 * np.sqrt(r * abs(lat)) + r * abs(herr))
-        for _ in range(12):
-            sj = min(s0 + L, s_end)
-            gxy = np.array([np.interp(sj, route.s, route.centerline[:, 0]),
-                            np.interp(sj, route.s, route.centerline[:, 1])])
-            gh = float(np.interp(sj, route.s, hd_route))
-            dp = dubins_shortest((ego.x, ego.y, ego.yaw), (gxy[0], gxy[1], gh), r)
-            if dp.turning() <= abs(herr) + np.pi or sj >= s_end:
-                break
-            L *= 1.25
-        n = max(int(np.ceil(dp.length / cfg.path_step_m)), 1)
-        sd = np.linspace(0.0, dp.length, n + 1)
-        dxy, dhd = dp.sample(sd)
-        dxy[-1] = gxy  # remove the float residue at the join
+    radii = [max(float(r), cfg.r_min) for r in cfg.radii]
+    joins = [_join(ego, route, hd_route, r, s0, lat, herr, cfg) for r in radii]
+    sd = [_linspace(dp.length, max(int(math.ceil(dp.length / cfg.path_step_m)), 1)) for *_, dp in joins]
+    dxy, dhd = sample_dubins([dp for *_, dp in joins], sd)  # all Dubins parts, concatenated
+    paths, b = [], 0
+    for r, (sj, gxy, gh, dp), sdi in zip(radii, joins, sd):
+        e = b + len(sdi) - 1  # the join sample (replaced by the centreline's first point)
         # the route heading at the join, unwrapped next to the Dubins end heading
-        gh_unwrapped = dhd[-1] + float(wrap_angle(gh - dhd[-1]))
+        gh_unwrapped = float(dhd[e]) + _wrap(gh - float(dhd[e]))
         cxy, cs, chd = _centerline_path(route, hd_route, sj, gxy, gh_unwrapped, s_needed,
                                         prefix_len=dp.length)
-        xy = np.concatenate([dxy[:-1], cxy])
-        s = np.concatenate([sd[:-1], cs])
-        hd = np.concatenate([dhd[:-1], chd])
-        paths.append(Path(xy, s, hd, r, dp.length, sj))
+        paths.append(Path(np.concatenate([dxy[b:e], cxy]), np.concatenate([sdi[:-1], cs]),
+                          np.concatenate([dhd[b:e], chd]), r, dp.length, sj))
+        b = e + 1
     return paths
 
 
@@ -286,9 +313,9 @@ def resolve_v_max(ego: EgoState, route: Route, cfg: ProposalConfig, s0: float | 
         s0, _, _ = ego_route_s(route, ego.x, ego.y)
     reach = s0 + max(ego.v, 0.0) * cfg.horizon + 0.5 * max(cfg.accelerations) * cfg.horizon ** 2
     lim = np.asarray(route.speed_limit, dtype=float)
-    k0 = int(np.clip(np.searchsorted(route.s, s0, side="right") - 1, 0, len(lim) - 1))
-    k1 = int(np.clip(np.searchsorted(route.s, reach, side="right"), k0 + 1, len(lim)))
-    return float(np.max(lim[k0:k1])) * cfg.speed_limit_factor
+    k0 = min(max(int(np.searchsorted(route.s, s0, side="right")) - 1, 0), len(lim) - 1)
+    k1 = min(max(int(np.searchsorted(route.s, reach, side="right")), k0 + 1), len(lim))
+    return float(lim[k0:k1].max()) * cfg.speed_limit_factor
 
 
 def profile_grid(cfg: ProposalConfig, on_route: bool) -> tuple[np.ndarray, np.ndarray]:
@@ -337,9 +364,9 @@ def generate(ego: EgoState, route: Route, cfg: ProposalConfig = ProposalConfig()
         t=t,
         xy=xy,
         yaw=wrap_angle(yaw),
-        v=np.tile(v_prof, (n_paths, 1)),
-        a=np.tile(a_prof, (n_paths, 1)),
-        s=np.tile(s_prof, (n_paths, 1)),
-        accel=np.tile(accels, n_paths),
+        v=np.concatenate([v_prof] * n_paths),
+        a=np.concatenate([a_prof] * n_paths),
+        s=np.concatenate([s_prof] * n_paths),
+        accel=np.concatenate([accels] * n_paths),
         radius=np.repeat([p.radius for p in paths], A).astype(float),
     )

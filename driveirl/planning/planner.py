@@ -43,7 +43,7 @@ import torch
 from driveirl.api import Agents, MapContext, PlannerInput, PlanResult, PlanStatus, Route, Trajectory
 from driveirl.planning.crosswalk import CrosswalkConfig, blocked_crosswalks, enters_blocked, route_crossings
 from driveirl.planning.generation import ProposalConfig, generate
-from driveirl.geometry import project_near, project_to_polyline
+from driveirl.geometry import guess_segment_distance, project_near, project_to_polyline
 from driveirl.planning.prediction import LanePathCache, PredictionConfig, predict
 from driveirl.planning.proposals import ProposalSet
 from driveirl.planning.safety import SafetyConfig, safety_filter, select_fallback
@@ -298,10 +298,18 @@ class DriveIRLPlanner:
         if self.route_margin_m is None or not safe.any():
             return 0
         step = max(int(round(0.5 / float(proposals.t[1] - proposals.t[0]))), 1) if len(proposals.t) > 1 else 1
-        xy = proposals.xy[:, ::step]
-        _, lat, _ = project_near(xy, route.centerline, route.s, s_hint + proposals.s[:, ::step], 8.0)
-        lat = np.abs(lat)
-        return _narrow(safe, lat.max(axis=1) <= lat[:, 0] + self.route_margin_m)
+        xy, guess = proposals.xy[:, ::step], s_hint + proposals.s[:, ::step]  # (P, C, 2), (P, C)
+        c, s = route.centerline, route.s
+        lat0 = np.abs(project_near(xy[:, 0], c, s, guess[:, 0], 8.0)[1])  # (P,) [m] now
+        limit = lat0 + self.route_margin_m
+        # |lateral| <= the distance to the route segment at the guess: only points that bound
+        # does not clear need the projection (the same verdicts, without projecting most points)
+        rows, cols = np.nonzero(guess_segment_distance(xy[:, 1:], c, s, guess[:, 1:]) > limit[:, None] - 1e-6)
+        ok = lat0 <= limit
+        if rows.size:
+            _, lat, _ = project_near(xy[rows, cols + 1], c, s, guess[rows, cols + 1], 8.0)
+            ok[rows[np.abs(lat) > limit[rows]]] = False
+        return _narrow(safe, ok)
 
     def _score(self, feats: dict, proposals: ProposalSet) -> np.ndarray:
         if self.scorer is not None:

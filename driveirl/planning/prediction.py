@@ -34,7 +34,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from driveirl.api import AgentKind, Agents, EgoState, MapContext
-from driveirl.geometry import project_to_polyline
+from driveirl.geometry import project_to_polylines
 from driveirl.planning.proposals import PredictedAgents
 
 
@@ -104,15 +104,16 @@ def _lane_path(map: MapContext, lane: int, max_successors: int) -> LanePath:
 
 
 class LanePathCache:
-    """Lane paths per lane index, valid for one MapContext (keyed by its identity)."""
+    """Lane paths per lane index, valid for one lane graph: the ``lanes`` and ``lane_index`` of
+    a MapContext (by identity, so the per-step maps that only swap the signals share it)."""
 
     def __init__(self):
-        self._map_id = None
+        self._graph: tuple | None = None  # (lanes, lane_index) the paths were built from
         self._paths: dict[int, LanePath] = {}
 
     def get(self, map: MapContext, lane: int, max_successors: int) -> LanePath:
-        if self._map_id != id(map):
-            self._map_id = id(map)
+        if self._graph is None or self._graph[0] is not map.lanes or self._graph[1] is not map.lane_index:
+            self._graph = (map.lanes, map.lane_index)
             self._paths = {}
         p = self._paths.get(lane)
         if p is None:
@@ -220,7 +221,8 @@ def _predict_lane_vehicles(agents, map, t, cfg, ego, cache, idx, xy, yaw, v):
         base += p.s[-1] + 10.0
     gs, gx, gy = (np.concatenate(a) for a in (gs, gx, gy))
     bases = np.asarray(bases)[inv]  # (M,)
-    plen = np.asarray(lengths)[inv]
+    plen_k = np.asarray(lengths)
+    plen = plen_k[inv]
     end_h = np.array([p.heading[-1] for p in paths])[inv]
     start_h = np.array([p.heading[0] for p in paths])[inv]
 
@@ -242,7 +244,7 @@ def _predict_lane_vehicles(agents, map, t, cfg, ego, cache, idx, xy, yaw, v):
     match = ch[:, None, :] == lanes[None, :, None]  # (M_i, M_j, C)
     has = match.any(axis=-1)
     first = np.argmax(match, axis=-1)
-    s_on = np.take_along_axis(of, first.reshape(M, -1), axis=1).reshape(M, M) + s0[None, :]
+    s_on = of[np.arange(M)[:, None], first] + s0[None, :]
     ahead = has & (s_on > s0[:, None]) & ~np.eye(M, dtype=bool)
     # (vehicles at identical arc positions do not lead each other)
     rel = np.where(ahead, s_on - s0[:, None], np.inf)
@@ -257,70 +259,46 @@ def _predict_lane_vehicles(agents, map, t, cfg, ego, cache, idx, xy, yaw, v):
     ego_half = np.zeros(M)
     if ego is not None and cfg.ego_as_leader:
         ego_v = max(float(ego.v), 0.0)
-        for k, p in enumerate(paths):
-            sp, lat, _ = project_to_polyline(np.array([ego.x, ego.y]), p.xy, p.s)
-            if abs(float(lat)) < cfg.ego_leader_lateral and 0.0 < float(sp) < p.s[-1] - 1e-6:
-                sel = inv == k
-                d = float(sp) - s0[sel]
-                ego_off[sel] = np.where(d > 0.0, d, np.inf)
+        sp, lat, _ = project_to_polylines(np.array([ego.x, ego.y]), [p.xy for p in paths],
+                                          [p.s for p in paths])
+        on = (np.abs(lat) < cfg.ego_leader_lateral) & (sp > 0.0) & (sp < plen_k - 1e-6)  # (paths,)
+        d = sp[inv] - s0
+        ego_off = np.where(on[inv] & (d > 0.0), d, np.inf)
         ego_half = 0.5 * (length + float(ego.length))
 
     # --- IDM integration, vectorised over agents, on an internal step of cfg.idm_dt --------
     # Each agent follows one leader fixed at t = 0: the nearer (bumper gap) of its lane leader
-    # and the ego. Row M of D / V is the ego at constant speed; "no leader" = row M at 1e6 m.
-    # d = distance travelled along the own path since t = 0.
+    # and the ego (leader index M, at constant speed); "no leader" = the ego at 1e6 m.
     t_end = float(t[-1])
     n_int = max(int(np.ceil(t_end / cfg.idm_dt - 1e-9)), 1)
     dt = t_end / n_int if t_end > 0 else 0.0
     v_des = np.maximum(np.array([map.lanes[int(l)].speed_limit for l in uniq], float)[inv], 1.0)
     a_hi = np.where(vv < cfg.stopped_v, 0.0, cfg.accel_max)
-    inv_sqrt_ab = 1.0 / (2.0 * np.sqrt(cfg.accel_max * cfg.decel_comfort))
     FAR = 1e6
     g_l0 = np.where(has_leader, lead_off - lead_half, FAR)
     g_e0 = np.where(np.isfinite(ego_off), ego_off - ego_half, FAR)
     use_e = g_e0 < g_l0
     g0 = np.where(use_e, g_e0, g_l0)
     lead = np.where(use_e | ~has_leader, M, leader)
-    inv_vdes = 1.0 / v_des
-    D = np.empty((M + 1, n_int + 1))
-    V = np.empty((M + 1, n_int + 1))
-    D[M] = ego_v * dt * np.arange(n_int + 1)
-    V[M] = ego_v
-    D[:M, 0] = 0.0
-    V[:M, 0] = vv
-    d_cur = np.zeros(M)
-    v_cur = vv.copy()
-    a_max, s0_min, hw = cfg.accel_max, cfg.min_gap, cfg.time_headway
-    lo = -cfg.decel_max
-    for k in range(n_int):
-        gap = np.maximum(g0 + D[lead, k] - d_cur, 0.1)
-        r2 = v_cur * inv_vdes
-        r2 *= r2
-        s_star = s0_min + np.maximum(v_cur * (hw + (v_cur - V[lead, k]) * inv_sqrt_ab), 0.0)
-        acc = a_max * (1.0 - r2 * r2 - (s_star / gap) ** 2)
-        acc = np.minimum(np.maximum(acc, lo), a_hi)
-        v_next = np.maximum(v_cur + acc * dt, 0.0)
-        d_cur = d_cur + (0.5 * dt) * (v_cur + v_next)
-        v_cur = v_next
-        D[:M, k + 1] = d_cur
-        V[:M, k + 1] = v_cur
-    D, V = D[:M], V[:M]
+    D, V = _idm(g0, lead, vv, v_des, a_hi, ego_v, dt, n_int, cfg)  # (n_int + 1, M)
     # onto the requested grid (linear in time)
     u = t / dt if dt > 0 else np.zeros_like(t)
-    i0 = np.clip(np.floor(u + 1e-9).astype(int), 0, max(n_int - 1, 0))
-    w = np.clip(u - i0, 0.0, 1.0)[None, :]
+    i0 = np.minimum(np.maximum(np.floor(u + 1e-9).astype(int), 0), max(n_int - 1, 0))
+    w = np.minimum(np.maximum(u - i0, 0.0), 1.0)[None, :]
     i1 = np.minimum(i0 + 1, n_int)
-    S = s0[:, None] + D[:, i0] * (1.0 - w) + D[:, i1] * w
-    V = V[:, i0] * (1.0 - w) + V[:, i1] * w
+    S = s0[:, None] + D[i0].T * (1.0 - w) + D[i1].T * w
+    V = V[i0].T * (1.0 - w) + V[i1].T * w
 
     # --- positions along the lane paths ------------------------------------------------------
+    cos_s, sin_s, cos_e, sin_e = (f(h)[:, None] for h in (start_h, end_h) for f in (np.cos, np.sin))
+
     def on_path(sq):  # points at arc positions sq (M, T); straight on beyond either end
-        sc = np.clip(sq, 0.0, plen[:, None])
+        sc = np.minimum(np.maximum(sq, 0.0), plen[:, None])
         over = sq - sc  # beyond the path's end (> 0) or before its start (< 0)
-        h_out = np.where(over < 0.0, start_h[:, None], end_h[:, None])
+        back = over < 0.0
         g = bases[:, None] + sc
-        return (np.interp(g, gs, gx) + over * np.cos(h_out),
-                np.interp(g, gs, gy) + over * np.sin(h_out))
+        return (np.interp(g, gs, gx) + over * np.where(back, cos_s, cos_e),
+                np.interp(g, gs, gy) + over * np.where(back, sin_s, sin_e))
 
     # Both ends of the box on the path, the heading along the chord between them: a long
     # vehicle in a curve keeps its rear in its lane (the tangent at the centre swung a 12 m
@@ -354,3 +332,48 @@ def _predict_lane_vehicles(agents, map, t, cfg, ego, cache, idx, xy, yaw, v):
     xy[idx, :, 1] = py + oy
     yaw[idx] = (ph + oh + np.pi) % (2 * np.pi) - np.pi
     v[idx] = V
+
+
+def _idm(g0, lead, v0, v_des, a_hi, ego_v: float, dt: float, n: int, cfg: PredictionConfig):
+    """IDM along the own paths, vectorised over M vehicles: distance travelled D and speed V,
+    each (n + 1, M) [m, m/s] at steps of dt [s] (semi-implicit: trapezoidal distance). Vehicle i
+    starts at v0[i] [m/s] with bumper gap g0[i] [m] to its leader lead[i]: another vehicle, or M
+    for the ego at constant speed ego_v [m/s]. v_des (M,) [m/s] desired speeds, a_hi (M,)
+    [m/s^2] acceleration caps."""
+    M = v0.size
+    D, V = np.empty((n + 1, M + 1)), np.empty((n + 1, M + 1))  # column M: the ego
+    D[:, M] = ego_v * dt * np.arange(n + 1)
+    V[:, M] = ego_v
+    D[0, :M] = 0.0
+    V[0, :M] = v0
+    inv_vdes = 1.0 / v_des
+    inv_sqrt_ab = 1.0 / (2.0 * np.sqrt(cfg.accel_max * cfg.decel_comfort))
+    a_max, s0_min, hw, lo, half_dt = cfg.accel_max, cfg.min_gap, cfg.time_headway, -cfg.decel_max, 0.5 * dt
+    for k in range(n):
+        d, v, d1, v1 = D[k, :M], V[k, :M], D[k + 1, :M], V[k + 1, :M]
+        gap = D[k].take(lead)
+        gap += g0
+        gap -= d
+        np.maximum(gap, 0.1, out=gap)
+        q = v - V[k].take(lead)  # -> (s* / gap)^2
+        q *= inv_sqrt_ab
+        q += hw
+        q *= v
+        np.maximum(q, 0.0, out=q)
+        q += s0_min
+        q /= gap
+        q *= q
+        acc = v * inv_vdes
+        acc *= acc
+        acc *= acc
+        np.subtract(1.0, acc, out=acc)
+        acc -= q
+        acc *= a_max
+        np.minimum(np.maximum(acc, lo, out=acc), a_hi, out=acc)
+        np.multiply(acc, dt, out=v1)
+        v1 += v
+        np.maximum(v1, 0.0, out=v1)
+        np.add(v, v1, out=d1)
+        d1 *= half_dt
+        d1 += d
+    return D[:, :M], V[:, :M]
