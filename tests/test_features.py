@@ -6,8 +6,8 @@ import pytest
 import torch
 
 from driveirl.api import Agents, EgoState, MapContext, PlannerInput, Route
-from driveirl.planning.features import (FEATURE_NAMES, FeatureConfig, _box_separation, collate_features,
-                               compute_features)
+from driveirl.planning.features import FEATURE_NAMES, FeatureConfig, collate_features, compute_features
+from driveirl.planning.ttc_feature import box_separation
 from driveirl.geometry import box_corners, boxes_overlap, wrap_angle
 from driveirl.planning.proposals import PredictedAgents, ProposalSet
 
@@ -190,7 +190,7 @@ def test_box_separation_sign_matches_overlap_test():
     ya, yb = rng.uniform(-np.pi, np.pi, n), rng.uniform(-np.pi, np.pi, n)
     la, wa = rng.uniform(0.5, 5, n), rng.uniform(0.5, 2.5, n)
     lb, wb = rng.uniform(0.5, 5, n), rng.uniform(0.5, 2.5, n)
-    sep = _box_separation(xb[:, 0] - xa[:, 0], xb[:, 1] - xa[:, 1], ya, la / 2, wa / 2,
+    sep = box_separation(xb[:, 0] - xa[:, 0], xb[:, 1] - xa[:, 1], ya, la / 2, wa / 2,
                           yb, lb / 2, wb / 2)
     ov = boxes_overlap(box_corners(xa, ya, la, wa), box_corners(xb, yb, lb, wb))
     keep = np.abs(sep) > 1e-9
@@ -434,3 +434,17 @@ def test_off_grid_sample_times_interpolate():
     props = straight([10.0], T=21, dt=0.3)
     out = feats(props, make_predicted([[20.0, 0.0]], T=21, dt=0.3), make_input())
     np.testing.assert_allclose(out["ttc"][0, :, 0], [1.32, 1.12, 0.92, 0.52, 0.0, 4.0], atol=1e-9)
+
+
+def test_unique_and_on_grid_sampling_helpers():
+    from driveirl.planning.timegrid import interp_weights, sample
+    from driveirl.planning.ttc_feature import unique_sorted
+
+    x = np.random.default_rng(0).integers(0, 50, 300)
+    np.testing.assert_array_equal(unique_sorted(x), np.unique(x))
+    t = np.arange(81) * 0.1
+    arr = np.random.default_rng(1).normal(size=(4, 81))
+    for times in ((1.0, 2.0, 6.0), (0.25, 1.0)):  # on the grid (no interpolation) and off it
+        i0, w = interp_weights(t, np.asarray(times))
+        ref = arr[:, i0] + w[None] * (arr[:, i0 + 1] - arr[:, i0])
+        np.testing.assert_array_equal(sample(arr, i0, w), ref)

@@ -1,3 +1,5 @@
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -7,11 +9,13 @@ from driveirl.geometry import arc_length, resample
 from driveirl.planning.proposals import PredictedAgents
 from driveirl.planning.safety import (
     SafetyConfig,
+    along_rows,
     box_overlaps,
     braking_world,
     modify_proposals,
     safety_filter,
     select_fallback,
+    speed_profiles,
 )
 
 EGO_L, EGO_W = 4.8, 1.9
@@ -253,3 +257,52 @@ def test_vectorised_shapes_many_agents():
     res = safety_filter(p, pa, EGO_L, EGO_W)
     assert res.safe.shape == (30,) and res.min_gap.shape == (30,)
     assert np.all(res.violation[res.safe] == 0.0) and np.all(res.violation[~res.safe] > 0.0)
+
+
+# --------------------------------------------------------------------------- shared profiles
+
+def _as_own_profiles(p):
+    """The same proposals, every row made a distinct speed profile (a bit past the horizon)."""
+    s = p.s.copy()
+    s[:, -1] += np.arange(p.n) * 1e-9
+    return dataclasses.replace(p, s=s)
+
+
+def test_speed_profiles_partition_rows_by_profile():
+    e = EgoState(t=0.0, x=0.0, y=0.6, yaw=0.05, v=8.0, a=0.0, steering=0.0)  # off the route: 5 paths
+    p = generate(e, route(), ProposalConfig(accelerations=(-3.0, -1.0, 0.0, 1.0)))
+    rep, inv = speed_profiles(p)
+    assert p.n == 20 and rep.size == 4
+    x = np.concatenate([p.v, p.a, p.s], axis=1)
+    np.testing.assert_array_equal(x, x[rep[inv]])
+    same = (x[:, None] == x[None]).all(axis=-1)
+    np.testing.assert_array_equal(same, inv[:, None] == inv[None])
+    rep, inv = speed_profiles(_as_own_profiles(p))
+    assert rep.size == p.n and np.unique(inv).size == p.n
+
+
+def test_modifier_shares_the_longitudinal_work_exactly():
+    e = EgoState(t=0.0, x=0.0, y=0.6, yaw=0.05, v=12.0, a=0.0, steering=0.0)
+    p = generate(e, route(), ProposalConfig(accelerations=(-5.0, -2.0, 0.0, 1.5)))
+    shared, own = modify_proposals(p), modify_proposals(_as_own_profiles(p))
+    for f in ("v", "a"):
+        np.testing.assert_array_equal(getattr(shared, f), getattr(own, f))
+    np.testing.assert_array_equal(shared.s[:, :-1], own.s[:, :-1])
+    np.testing.assert_allclose(shared.xy, own.xy, rtol=0, atol=1e-9)
+    np.testing.assert_allclose(shared.yaw, own.yaw, rtol=0, atol=1e-9)
+
+
+def test_along_rows_matches_interp_per_row():
+    rng = np.random.default_rng(2)
+    U, R, K, Q = 3, 7, 12, 9
+    sp = np.cumsum(rng.uniform(0, 1, (U, K)) * (rng.uniform(size=(U, K)) < 0.8), axis=1)
+    xy = rng.normal(0, 5, (R, K, 2))
+    yaw = np.cumsum(rng.normal(0, 0.4, (R, K)), axis=1)
+    rows = rng.integers(0, U, R)
+    sq = rng.uniform(-1, sp[:, -1:] + 1, (U, Q))
+    out, out_yaw = along_rows(sq, sp, xy, yaw, rows)
+    for r in range(R):
+        u = rows[r]
+        for i in (0, 1):
+            np.testing.assert_allclose(out[r, :, i], np.interp(sq[u], sp[u], xy[r, :, i]), atol=1e-9)
+        np.testing.assert_allclose(np.cos(out_yaw[r]), np.cos(np.interp(sq[u], sp[u], np.unwrap(yaw[r]))), atol=1e-9)

@@ -75,3 +75,24 @@ def test_bound_and_horizon_settings():
     # checking states up to 3 s: the gap at 3 s is 5.35 m
     later = dataclasses.replace(CARS, states_horizon_s=3.0)
     assert ttc_violations(straight(10.0), pred, 1, EGO_L, EGO_W, later).tolist() == [True]
+
+
+def test_the_reach_pre_filter_changes_nothing_on_random_scenes(monkeypatch):
+    import driveirl.planning.ttc_check as tc
+
+    rng = np.random.default_rng(5)
+    P, N = 12, 30
+    walkers = dataclasses.replace(agents(np.column_stack([
+        rng.uniform(-5, 60, N), rng.uniform(-12, 12, N), rng.uniform(-np.pi, np.pi, N),
+        rng.uniform(0, 3, N), np.full(N, 0.6), np.full(N, 0.6)])), kind=np.full(N, int(AgentKind.PEDESTRIAN), np.int8))
+    props = [straight(v) for v in rng.uniform(0, 15, P)]
+    prop = ProposalSet(t=T, **{f: np.concatenate([getattr(p, f) for p in props]) for f in
+                               ("xy", "yaw", "v", "a", "s", "accel", "radius")})
+    fast = ttc_violations(prop, walkers, N, EGO_L, EGO_W)
+    assert fast.any() and not fast.all()
+    ks = np.arange(2, 21, 2)  # the checked states
+    kept = tc._reachable(np.arange(N), prop.xy[:, ks], np.cos(prop.yaw[:, ks]), np.sin(prop.yaw[:, ks]),
+                         prop.v[:, ks], walkers, ks, EGO_L, EGO_W, 1.0)
+    assert 0 < kept.size < N
+    monkeypatch.setattr(tc, "_reachable", lambda ai, *a, **k: ai)  # no pre-filter
+    np.testing.assert_array_equal(ttc_violations(prop, walkers, N, EGO_L, EGO_W), fast)

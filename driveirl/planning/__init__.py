@@ -7,12 +7,15 @@ In pipeline order:
    Dubins rejoin paths off it;
 3. ``prediction`` road users forecast on the proposals' time grid (IDM along lanes, constant
    velocity otherwise, red stop lines as standing boxes);
-4. ``ahead``      the track ahead of each proposal (the lead vehicle's gap), shared by the
+4. ``near``       the shared geometry pass: the (proposal, time, road user) triples whose boxes
+   can reach a window in the ego frame (exact pruning), used by ``ahead`` and ``safety``;
+   ``ahead``      the track ahead of each proposal (the lead vehicle's gap), shared by the
    safety filter and the features;
 5. ``safety``     the recursive safety filter (follow 1 s, then brake; gap and box checks);
 6. ``crosswalk``  yielding to pedestrians on or about to enter a crosswalk the route crosses;
 7. ``ttc_check``  the projected time-to-collision check;
-8. ``features``   TTC, ACCInfo, MaxJerk, MaxLateralAccel, PastCoupling, SpeedLimit per proposal;
+8. ``features``   TTC, ACCInfo, MaxJerk, MaxLateralAccel, PastCoupling, SpeedLimit per proposal
+   (``ttc_feature`` the TTC's box tests, ``timegrid`` the sampling on the proposals' time grid);
 9. ``model``      the scoring network (per-feature LSTMs, self-attention) and its checkpoints;
 10. ``planner``   ``DriveIRLPlanner``: the stages above, route keeping, the choice, the fallback.
 

@@ -87,8 +87,11 @@ import torch
 
 from driveirl.planning.ahead import track_ahead
 from driveirl.api import PlannerInput
-from driveirl.geometry import project_to_polyline, wrap_angle
+from driveirl.geometry import project_to_polyline
+from driveirl.planning.near import wrap
 from driveirl.planning.proposals import PredictedAgents, ProposalSet
+from driveirl.planning.timegrid import extend, grid_step, interp_weights, sample
+from driveirl.planning.ttc_feature import ttc_seconds
 
 FEATURE_NAMES: tuple[str, ...] = (
     "ttc",
@@ -171,233 +174,6 @@ class FeatureConfig:
         return FeatureConfig(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in d.items()})
 
 
-# ----------------------------------------------------------------------------- time helpers
-
-
-def _dt(t: np.ndarray) -> float:
-    return float(t[1] - t[0]) if len(t) > 1 else 0.1
-
-
-def _extend(t: np.ndarray, xy: np.ndarray, yaw: np.ndarray, v: np.ndarray, t_end: float):
-    """Extend (B, T, ...) trajectories at constant velocity to cover t_end.
-
-    Returns t_ext (T',), xy (B, T', 2), yaw (B, T'), v (B, T'), n_extra.
-    """
-    dt = _dt(t)
-    n_extra = max(0, int(math.ceil((t_end - float(t[-1])) / dt - 1e-6)))
-    if n_extra == 0:
-        return t, xy, yaw, v, 0
-    k = np.arange(1, n_extra + 1) * dt  # (E,)
-    last_xy, last_yaw, last_v = xy[:, -1], yaw[:, -1], v[:, -1]  # (B, 2), (B,), (B,)
-    step = last_v[:, None] * k[None, :]  # (B, E)
-    ext_xy = last_xy[:, None, :] + step[..., None] * np.stack(
-        [np.cos(last_yaw), np.sin(last_yaw)], axis=-1)[:, None, :]
-    t_ext = np.concatenate([t, float(t[-1]) + k])
-    xy = np.concatenate([xy, ext_xy], axis=1)
-    yaw = np.concatenate([yaw, np.repeat(last_yaw[:, None], n_extra, axis=1)], axis=1)
-    v = np.concatenate([v, np.repeat(last_v[:, None], n_extra, axis=1)], axis=1)
-    return t_ext, xy, yaw, v, n_extra
-
-
-def _interp_weights(t: np.ndarray, times: np.ndarray):
-    """Indices i0 (K,) and weights w (K,) so that x(times) = (1 - w) x[i0] + w x[i0 + 1]."""
-    dt = _dt(t)
-    u = (np.asarray(times, float) - float(t[0])) / dt
-    ur = np.round(u)
-    u = np.where(np.abs(u - ur) < 1e-6, ur, u)
-    if len(t) == 1:
-        return np.zeros(len(u), int), np.zeros(len(u))
-    i0 = np.clip(np.floor(u).astype(int), 0, len(t) - 2)
-    w = np.clip(u - i0, 0.0, 1.0)
-    return i0, w
-
-
-def _sample(arr: np.ndarray, i0: np.ndarray, w: np.ndarray, angle: bool = False) -> np.ndarray:
-    """Sample (B, T, ...) along axis 1 at the interpolation points."""
-    if arr.shape[1] == 1:
-        return np.repeat(arr, len(i0), axis=1)
-    a0, a1 = arr[:, i0], arr[:, i0 + 1]
-    ww = w.reshape((1, -1) + (1,) * (arr.ndim - 2))
-    if angle:
-        return wrap_angle(a0 + ww * wrap_angle(a1 - a0))
-    return a0 + ww * (a1 - a0)
-
-
-# ----------------------------------------------------------------------------- TTC
-
-
-def _sep_axes(dx, dy, ca, sa, hla, hwa, cb, sb, hlb, hwb) -> np.ndarray:
-    """Per-axis separating-axis separations (..., 4) [m] of oriented boxes A and B.
-
-    dx, dy: centre of B minus centre of A; (ca, sa), (cb, sb): cos/sin of their yaws; h*:
-    half lengths / widths. Axis u in (A heading, A normal, B heading, B normal):
-    |d . u| - r_A(u) - r_B(u). The max over the axes is > 0 iff the boxes are apart (then a
-    lower bound of their distance), <= 0 when they overlap or touch.
-    """
-    cd = np.abs(ca * cb + sa * sb)  # |cos(yaw_b - yaw_a)|
-    sd = np.abs(sa * cb - ca * sb)  # |sin(yaw_b - yaw_a)|
-    return np.stack([
-        np.abs(dx * ca + dy * sa) - hla - (hlb * cd + hwb * sd),
-        np.abs(dy * ca - dx * sa) - hwa - (hlb * sd + hwb * cd),
-        np.abs(dx * cb + dy * sb) - hlb - (hla * cd + hwa * sd),
-        np.abs(dy * cb - dx * sb) - hwb - (hla * sd + hwa * cd)], axis=-1)
-
-
-def _box_separation(dx, dy, yaw_a, hla, hwa, yaw_b, hlb, hwb) -> np.ndarray:
-    """Signed separating-axis separation [m] of oriented boxes (max of ``_sep_axes``)."""
-    return _sep_axes(dx, dy, np.cos(yaw_a), np.sin(yaw_a), hla, hwa,
-                     np.cos(yaw_b), np.sin(yaw_b), hlb, hwb).max(axis=-1)
-
-
-def _proposal_groups(fx: np.ndarray, fy: np.ndarray, size: int) -> np.ndarray:
-    """Compact groups of <= size proposals, (G, S) indices, short groups padded with one of
-    their own members. fx, fy (P,): a longitudinal / lateral position of each proposal (ego
-    frame): lateral bands (quantiles of fy), each sorted by fx, cut into runs of ``size``.
-    """
-    P = fx.shape[0]
-    G = -(-P // size)
-    nb = max(1, int(round(math.sqrt(G))))
-    band = (np.argsort(np.argsort(fy, kind="stable"), kind="stable") * nb) // P
-    order = np.lexsort((fx, band))
-    S = -(-P // G)
-    pad = G * S - P  # <= G - 1: the last `pad` groups get one copy each
-    if pad:
-        # the short groups hold S - 1 members each
-        short = order[(G - pad) * S:].reshape(pad, S - 1)
-        full = order[:(G - pad) * S].reshape(G - pad, S)
-        return np.concatenate([full, np.concatenate([short, short[:, :1]], axis=1)])
-    return order.reshape(G, S)
-
-
-class _Boxes:
-    """Ego boxes (P, T) and road-user boxes (N, T) with their cos/sin, for SAT queries."""
-
-    def __init__(self, e_xy, ec, es, hle, hwe, a_xy, ac, as_, hla, hwa):
-        self.e_xy, self.ec, self.es, self.hle, self.hwe = e_xy, ec, es, hle, hwe
-        self.a_xy, self.ac, self.as_, self.hla, self.hwa = a_xy, ac, as_, hla, hwa
-
-    def sep(self, p, n, j):
-        """Per-axis separations (M, 4) of (ego p, road user n) at time index j."""
-        return _sep_axes(self.a_xy[n, j, 0] - self.e_xy[p, j, 0],
-                         self.a_xy[n, j, 1] - self.e_xy[p, j, 1],
-                         self.ec[p, j], self.es[p, j], self.hle, self.hwe,
-                         self.ac[n, j], self.as_[n, j], self.hla[n], self.hwa[n])
-
-
-def _ttc(tg, e_xy, e_yaw, ego_len, ego_wid, a_xy, a_yaw, a_len, a_wid, cfg, yaw0=0.0):
-    """TTC (P, K) on the search grid tg (T,): ego (P, T, ...), valid agents (N, T, ...).
-
-    Sparse. Everything is rotated into the ego's current frame, where traffic mostly runs
-    along the axes and axis-aligned bounds of the boxes are tight. (0) road users whose
-    bounds never meet the bounds of all proposals are dropped; (1) proposals are split into
-    compact groups and (group, road user, time) triples pruned the same way; (2) for the
-    members of surviving triples the SAT separation along the ego's two axes, and (3) only
-    where that does not separate the boxes the full 4-axis test. Onset times are
-    interpolated on the per-axis separations of the step before an overlap.
-    """
-    P, T = e_yaw.shape
-    times = np.asarray(cfg.ttc_times, float)
-    sat = float(cfg.ttc_saturation)
-    out = np.full((P, len(times)), sat)
-    if a_xy.shape[0] == 0 or P == 0:
-        return out
-    dt = _dt(tg)
-    c0, s0 = math.cos(yaw0), math.sin(yaw0)
-
-    def rot(xy):
-        return np.stack([c0 * xy[..., 0] + s0 * xy[..., 1], c0 * xy[..., 1] - s0 * xy[..., 0]], -1)
-
-    e_xy, a_xy = rot(e_xy), rot(a_xy)
-    e_yaw, a_yaw = e_yaw - yaw0, a_yaw - yaw0
-    hle, hwe = 0.5 * ego_len, 0.5 * ego_wid
-    ec, es = np.cos(e_yaw), np.sin(e_yaw)
-    ehx = hle * np.abs(ec) + hwe * np.abs(es)  # (P, T) axis-aligned half extents
-    ehy = hle * np.abs(es) + hwe * np.abs(ec)
-    ac, as_ = np.cos(a_yaw), np.sin(a_yaw)
-    m = cfg.ttc_prune_margin
-    ahx = 0.5 * (a_len[:, None] * np.abs(ac) + a_wid[:, None] * np.abs(as_)) + m  # (N, T)
-    ahy = 0.5 * (a_len[:, None] * np.abs(as_) + a_wid[:, None] * np.abs(ac)) + m
-    ax_, ay_ = a_xy[..., 0], a_xy[..., 1]
-    # 0) road users against the bounds of all proposals
-    lox, hix = (e_xy[..., 0] - ehx).min(0), (e_xy[..., 0] + ehx).max(0)  # (T,)
-    loy, hiy = (e_xy[..., 1] - ehy).min(0), (e_xy[..., 1] + ehy).max(0)
-    near0 = (ax_ + ahx > lox) & (ax_ - ahx < hix) & (ay_ + ahy > loy) & (ay_ - ahy < hiy)
-    keep = np.flatnonzero(near0.any(axis=1))
-    if keep.size == 0:
-        return out
-    a_xy, ac, as_, ahx, ahy = a_xy[keep], ac[keep], as_[keep], ahx[keep], ahy[keep]
-    a_len, a_wid = a_len[keep], a_wid[keep]
-    ax_, ay_ = a_xy[..., 0], a_xy[..., 1]
-    N = keep.size
-    bx = _Boxes(e_xy, ec, es, hle, hwe, a_xy, ac, as_, 0.5 * a_len, 0.5 * a_wid)
-    # 1) groups, laid out (G, T, S); short groups padded with copies of their first member
-    mem = _proposal_groups(e_xy[:, -1, 0], e_xy[:, T // 2, 1], cfg.ttc_group_size)  # (G, S)
-    lay = np.stack([e_xy[..., 0], e_xy[..., 1], ec, es, ehx, ehy])[:, mem].transpose(0, 1, 3, 2)
-    gx, gy, gc, gs, gex, gey = lay  # each (G, T, S)
-    glox, ghix = (gx - gex).min(2), (gx + gex).max(2)  # (G, T)
-    gloy, ghiy = (gy - gey).min(2), (gy + gey).max(2)
-    near = ((ax_ + ahx)[None] > glox[:, None]) & ((ax_ - ahx)[None] < ghix[:, None])
-    near &= ((ay_ + ahy)[None] > gloy[:, None]) & ((ay_ - ahy)[None] < ghiy[:, None])
-    g_i, n_i, j_i = np.nonzero(near)  # (G, N, T) survivors
-    if g_i.size == 0:
-        return out
-    # 2) their members, (M, S) rows: separation along the ego's two axes
-    ex, ey, ecc, ess = lay[:4, g_i, j_i]  # (M, S)
-    lin = n_i * T + j_i
-    cb, sb = ac.ravel()[lin][:, None], as_.ravel()[lin][:, None]
-    dx = ax_.ravel()[lin][:, None] - ex
-    dy = ay_.ravel()[lin][:, None] - ey
-    hlb, hwb = 0.5 * a_len[n_i][:, None], 0.5 * a_wid[n_i][:, None]
-    cd = np.abs(ecc * cb + ess * sb)
-    sd = np.abs(ess * cb - ecc * sb)
-    s1 = np.abs(dx * ecc + dy * ess) - hle - (hlb * cd + hwb * sd)
-    s2 = np.abs(dy * ecc - dx * ess) - hwe - (hlb * sd + hwb * cd)
-    r_, c_ = np.nonzero(np.maximum(s1, s2) <= 0.0)
-    if r_.size == 0:
-        return out
-    # 3) the full test; overlapping (p, n, j) triples sorted by key (padding copies removed)
-    key = np.unique((mem[g_i[r_], c_] * N + n_i[r_]) * T + j_i[r_])
-    p_i, n_i, j_i = key // (N * T), (key // T) % N, key % T
-    ov = bx.sep(p_i, n_i, j_i).max(axis=1) <= 0.0
-    key, p_i, n_i, j_i = key[ov], p_i[ov], n_i[ov], j_i[ov]
-    if key.size == 0:
-        return out
-
-    def is_overlap(k):
-        pos = np.minimum(np.searchsorted(key, k), key.size - 1)
-        return key[pos] == k
-
-    # 4) onsets: overlapping at j, apart at j - 1; the boxes touch once every axis is closed,
-    # i.e. at the latest of the axes' (linearly interpolated) zero crossings in the step
-    o = np.flatnonzero((j_i > 0) & ~is_overlap(key - 1))
-    tc = np.zeros(0)
-    if o.size:
-        p_o, n_o, j_o = p_i[o], n_i[o], j_i[o]
-        a0, a1 = bx.sep(p_o, n_o, j_o - 1), bx.sep(p_o, n_o, j_o)  # a1 <= 0
-        frac = np.where(a0 > 0.0, a0 / np.maximum(a0 - a1, 1e-12), 0.0).max(axis=1)
-        tc = tg[j_o - 1] + dt * np.clip(frac, 0.0, 1.0)
-    # 5) per sample time: overlapping at t_k -> 0, else the first onset after t_k
-    i0, w = _interp_weights(tg, times)
-    for k, tk in enumerate(times):
-        if tc.size:
-            sel = (tc > tk) & (tc <= tk + sat)
-            if np.any(sel):
-                best = np.full(P, np.inf)
-                np.minimum.at(best, p_o[sel], tc[sel] - tk)
-                out[:, k] = np.minimum(out[:, k], best)
-        if w[k] == 0.0:
-            out[p_i[j_i == i0[k]], k] = 0.0
-        else:  # between grid steps: interpolate the axes of pairs overlapping at either end
-            cand = np.flatnonzero((j_i == i0[k]) | (j_i == i0[k] + 1))
-            if cand.size:
-                pn = np.unique(key[cand] - j_i[cand])
-                pp, nn = pn // (N * T), (pn // T) % N
-                jj = np.full(pp.shape, i0[k])
-                s = (1 - w[k]) * bx.sep(pp, nn, jj) + w[k] * bx.sep(pp, nn, jj + 1)
-                out[pp[s.max(axis=1) <= 0.0], k] = 0.0
-    return out
-
-
 # ----------------------------------------------------------------------------- history
 
 
@@ -465,7 +241,7 @@ def compute_features(
         need_end = max(need_end, float(samp.max()))
     if "past_coupling" in en:
         need_end = max(need_end, max(cfg.coupling_times))
-    tg, e_xy, e_yaw, e_v, n_extra = _extend(
+    tg, e_xy, e_yaw, e_v, n_extra = extend(
         t, np.asarray(proposals.xy, float), np.asarray(proposals.yaw, float),
         np.asarray(proposals.v, float), need_end)
     e_a = np.asarray(proposals.a, float)
@@ -483,7 +259,7 @@ def compute_features(
         if predicted.xy.shape[1] != T:
             raise ValueError(
                 f"predictions have {predicted.xy.shape[1]} steps, proposals {T}: same grid needed")
-        _, a_xy, a_yaw, a_v, _ = _extend(
+        _, a_xy, a_yaw, a_v, _ = extend(
             t, np.asarray(predicted.xy, float)[vi], np.asarray(predicted.yaw, float)[vi],
             np.asarray(predicted.v, float)[vi], need_end) if vi.size else (
             tg, np.zeros((0, len(tg), 2)), np.zeros((0, len(tg))), np.zeros((0, len(tg))), 0)
@@ -491,25 +267,25 @@ def compute_features(
         a_wid = np.asarray(predicted.width, float)[vi]
 
     if "ttc" in en:
-        dt = _dt(t)
+        dt = grid_step(t)
         k = cfg.ttc_search_dt / dt
         st = int(round(k)) if k > 1.0 and abs(k - round(k)) < 1e-6 else 1
-        ttc = _ttc(tg[::st], e_xy[:, ::st], e_yaw[:, ::st], float(ego.length), float(ego.width),
+        ttc = ttc_seconds(tg[::st], e_xy[:, ::st], e_yaw[:, ::st], float(ego.length), float(ego.width),
                    a_xy[:, ::st], a_yaw[:, ::st], a_len, a_wid, cfg, yaw0=float(ego.yaw))
         feats["ttc"] = ttc[..., None]
 
     if en & {"acc_info", "speed_limit"}:
-        i0, w = _interp_weights(tg, samp)
-        s_v = _sample(e_v, i0, w)  # (P, L)
+        i0, w = interp_weights(tg, samp)
+        s_v = sample(e_v, i0, w)  # (P, L)
 
     if "acc_info" in en:
-        s_xy = _sample(e_xy, i0, w)
-        s_yaw = _sample(e_yaw, i0, w, angle=True)
+        s_xy = sample(e_xy, i0, w)
+        s_yaw = sample(e_yaw, i0, w, angle=True)
         nv = a_xy.shape[0]
         ag = PredictedAgents(
-            t=samp, xy=_sample(a_xy, i0, w) if nv else np.zeros((0, len(samp), 2)),
-            yaw=_sample(a_yaw, i0, w, angle=True) if nv else np.zeros((0, len(samp))),
-            v=_sample(a_v, i0, w) if nv else np.zeros((0, len(samp))),
+            t=samp, xy=sample(a_xy, i0, w) if nv else np.zeros((0, len(samp), 2)),
+            yaw=sample(a_yaw, i0, w, angle=True) if nv else np.zeros((0, len(samp))),
+            v=sample(a_v, i0, w) if nv else np.zeros((0, len(samp))),
             length=a_len, width=a_wid,
             kind=np.asarray(predicted.kind)[valid], valid=np.ones(nv, bool))
         ah = track_ahead(s_xy, s_yaw, float(ego.length), float(ego.width), ag,
@@ -538,7 +314,7 @@ def compute_features(
 
     if "max_lat_accel" in en:
         if T > 1:
-            yaw_rate = wrap_angle(np.diff(proposals.yaw, axis=1)) / np.diff(t)[None, :]
+            yaw_rate = wrap(np.diff(proposals.yaw, axis=1)) / np.diff(t)[None, :]
             v_mid = 0.5 * (proposals.v[:, 1:] + proposals.v[:, :-1])
             alat = np.abs(v_mid * yaw_rate).max(axis=1)
         else:
@@ -550,16 +326,16 @@ def compute_features(
 
     if "past_coupling" in en:
         past = _past_states(inp, np.asarray(cfg.past_times, float))  # (H, 5)
-        ci0, cw = _interp_weights(tg, np.concatenate([[0.0], cfg.coupling_times]))
-        fut_xy = _sample(e_xy, ci0, cw)  # (P, 1 + L, 2): now, then the coupling times
-        fut_yaw = _sample(e_yaw, ci0, cw, angle=True)
-        fut_v = _sample(e_v, ci0, cw)
-        fut_a = _sample(e_a, ci0, cw)
+        ci0, cw = interp_weights(tg, np.concatenate([[0.0], cfg.coupling_times]))
+        fut_xy = sample(e_xy, ci0, cw)  # (P, 1 + L, 2): now, then the coupling times
+        fut_yaw = sample(e_yaw, ci0, cw, angle=True)
+        fut_v = sample(e_v, ci0, cw)
+        fut_a = sample(e_a, ci0, cw)
         c, s = math.cos(ego.yaw), math.sin(ego.yaw)
 
         def to_ego(x, y, yaw):
             dx, dy = x - ego.x, y - ego.y
-            return c * dx + s * dy, -s * dx + c * dy, wrap_angle(yaw - ego.yaw)
+            return c * dx + s * dy, -s * dx + c * dy, wrap(yaw - ego.yaw)
 
         px, py, pyaw = to_ego(past[:, 0], past[:, 1], past[:, 2])
         past_f = np.stack([px, py, pyaw, past[:, 3], past[:, 4]], axis=-1)  # (H, 5)
@@ -570,7 +346,7 @@ def compute_features(
 
     if "speed_limit" in en:
         route = inp.route
-        s_prop = _sample(e_s, i0, w)  # (P, L)
+        s_prop = sample(e_s, i0, w)  # (P, L)
         M = len(route.s)
         if M >= 2:
             s0, _, _ = project_to_polyline(np.array([ego.x, ego.y]), route.centerline, route.s)

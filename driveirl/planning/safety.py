@@ -60,10 +60,11 @@ Violation [m] = max(0, min_gap - max(smallest gap, 0)) + ``collision_weight`` [m
 first box overlap to the end of the horizon; 0 exactly when safe. Fallback when nothing passes: the proposal with the least
 violation, ties broken by the hardest commanded braking, then by index.
 
-Vectorised over P x T x N without Python loops: (t, n) pairs are pre-tested conservatively
-against all proposals at once (bounding box of the ego positions at t in a reference frame,
-widened for the yaw spread); the exact geometry runs densely over the surviving pairs x
-proposals (:mod:`driveirl.planning.ahead`).
+Vectorised over P x T x N without Python loops. The longitudinal part of the modifier runs
+once per distinct speed profile (the generator's proposals are paths x accelerations); both
+checks share one geometry pass (:func:`driveirl.planning.near.near`): the sparse (proposal,
+time, road user) triples whose boxes can meet the ego box or the corridor ahead within
+``gap_range``, exactly pruned, with the road-user box in each ego frame.
 """
 from __future__ import annotations
 
@@ -71,7 +72,8 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from driveirl.planning.ahead import Frames, candidate_pairs, frames, track_ahead
+from driveirl.planning.ahead import ahead_gaps
+from driveirl.planning.near import Near, near, wrap
 from driveirl.api import AgentKind
 from driveirl.planning.proposals import PredictedAgents, ProposalSet
 
@@ -113,48 +115,73 @@ class SafetyResult:
 
 # ------------------------------------------------------------------------------------------
 
-def along_rows(sq: np.ndarray, sp: np.ndarray, xy: np.ndarray, yaw: np.ndarray):
-    """Poses at distances sq (R, Q) along R sampled paths: sp (R, K) non-decreasing distance,
-    xy (R, K, 2), yaw (R, K). Linear in position, shortest way in yaw; clamped to the ends.
-    One searchsorted over all rows (offset so that the rows do not interleave)."""
-    R, K = sp.shape
+def along_rows(sq: np.ndarray, sp: np.ndarray, xy: np.ndarray, yaw: np.ndarray,
+               rows: np.ndarray | None = None):
+    """Poses at distances sq (U, Q) along sampled paths: sp (U, K) non-decreasing distance, xy
+    (R, K, 2), yaw (R, K); path r is sampled at sp[rows[r]] and queried at sq[rows[r]] (rows
+    (R,) int, default: r). Linear in position, shortest way in yaw; clamped to the ends.
+    Returns xy (R, Q, 2), yaw (R, Q). One searchsorted over the U rows of sp (offset so that
+    they do not interleave), then the weights from the rows themselves."""
+    U, K = sp.shape
+    Q = sq.shape[1]
     span = float(sp[:, -1].max() - sp[:, 0].min()) + 10.0
-    off = (np.arange(R) * span)[:, None]
-    xp = (sp + off).ravel()
-    q = np.minimum(np.maximum(sq, sp[:, :1]), sp[:, -1:]) + off
-    j = np.searchsorted(xp, q.ravel(), side="right") - 1
-    base = np.repeat(np.arange(R) * K, sq.shape[1])
+    off = (np.arange(U) * span)[:, None]
+    q = np.minimum(np.maximum(sq, sp[:, :1]), sp[:, -1:])
+    j = np.searchsorted((sp + off).ravel(), (q + off).ravel(), side="right") - 1
+    base = np.repeat(np.arange(U) * K, Q)
     j = np.minimum(np.maximum(j, base), base + (K - 2))
-    x0 = xp.take(j)
-    den = xp.take(j + 1) - x0
+    x0 = sp.ravel().take(j)
+    den = sp.ravel().take(j + 1) - x0
     ok = den > 1e-12
     w = np.where(ok, (q.ravel() - x0) / np.where(ok, den, 1.0), 0.0)
-    w = np.minimum(np.maximum(w, 0.0), 1.0)
-    fx = np.ascontiguousarray(xy[..., 0]).ravel()
-    fy = np.ascontiguousarray(xy[..., 1]).ravel()
+    w = np.minimum(np.maximum(w, 0.0), 1.0).reshape(U, Q)
+    j = (j - base).reshape(U, Q)  # index within the row
+    if rows is not None:
+        j, w = j[rows], w[rows]
+    j = j + (np.arange(j.shape[0]) * K)[:, None]
+    fxy = np.ascontiguousarray(xy).ravel()
+    out = np.empty(j.shape + (2,))
+    for i in (0, 1):  # x, y
+        c0 = fxy.take(2 * j + i)
+        out[..., i] = c0 + w * (fxy.take(2 * j + (2 + i)) - c0)
     fyaw = np.ascontiguousarray(yaw).ravel()
-    x_0, y_0, h_0 = fx.take(j), fy.take(j), fyaw.take(j)
-    out = np.empty(sq.shape + (2,))
-    out[..., 0] = (x_0 + w * (fx.take(j + 1) - x_0)).reshape(sq.shape)
-    out[..., 1] = (y_0 + w * (fy.take(j + 1) - y_0)).reshape(sq.shape)
-    dh = (fyaw.take(j + 1) - h_0 + np.pi) % (2 * np.pi) - np.pi
-    out_yaw = ((h_0 + w * dh + np.pi) % (2 * np.pi) - np.pi).reshape(sq.shape)
-    return out, out_yaw
+    h_0 = fyaw.take(j)
+    return out, wrap(h_0 + w * wrap(fyaw.take(j + 1) - h_0))
+
+
+def speed_profiles(proposals: ProposalSet) -> tuple[np.ndarray, np.ndarray]:
+    """The distinct speed profiles (rows of v, a, s) of the proposals: representatives (U,) (the
+    first row of each) and the profile of every row (P,). Rows sharing a speed profile (the
+    generator's paths x accelerations) share the longitudinal work. Exact: rows are hashed, then
+    checked equal to their representative (a row that is not gets a profile of its own)."""
+    x = np.concatenate([proposals.v, proposals.a, proposals.s], axis=1)  # (P, 3T)
+    P = x.shape[0]
+    h = (x * np.linspace(1.0, 2.0, x.shape[1])).sum(axis=1)  # not BLAS: the same bits for equal rows
+    order = np.argsort(h, kind="stable")
+    first = np.r_[True, h[order][1:] != h[order][:-1]]
+    inv = np.empty(P, np.int64)
+    inv[order] = np.cumsum(first) - 1
+    rep = order[first]
+    odd = np.flatnonzero(np.any(x != x[rep[inv]], axis=1))  # hash collisions: rows of their own
+    inv[odd] = rep.size + np.arange(odd.size)
+    return np.concatenate([rep, odd]), inv
 
 
 def modify_proposals(proposals: ProposalSet, cfg: SafetyConfig = SafetyConfig()) -> ProposalSet:
-    """Follow each proposal for cfg.follow_time, then brake firmly along its own path."""
+    """Follow each proposal for cfg.follow_time, then brake firmly along its own path.
+    The longitudinal part runs once per distinct speed profile (:func:`speed_profiles`)."""
     t = proposals.t
     k1 = int(min(np.searchsorted(t, cfg.follow_time - 1e-9), len(t) - 1))
-    a_p = proposals.a
-    a1 = a_p[:, k1:k1 + 1]  # (P, 1)
+    rep, inv = speed_profiles(proposals)
+    v_p, a_p, s_p = proposals.v[rep], proposals.a[rep], proposals.s[rep]  # (U, T)
+    a1 = a_p[:, k1:k1 + 1]  # (U, 1)
     tau = (t[k1:] - t[k1])[None, :]
     floor = np.minimum(-cfg.brake_decel, a1)
     a_ramp = np.maximum(a1 - cfg.brake_jerk * tau, floor)
     a_mod_tail = np.minimum(a_p[:, k1:], a_ramp)
     dt = np.diff(t[k1:])[None, :]
     a0, a_1 = a_mod_tail[:, :-1], a_mod_tail[:, 1:]
-    v_unc = proposals.v[:, k1:k1 + 1] + np.concatenate(
+    v_unc = v_p[:, k1:k1 + 1] + np.concatenate(
         [np.zeros_like(a1), np.cumsum(0.5 * (a0 + a_1) * dt, axis=1)], axis=1)
     # After the ramp starts the modified acceleration never increases, so once the speed
     # reaches 0 it stays there: clamping the unclamped speed is exact stop-and-stay.
@@ -167,21 +194,21 @@ def modify_proposals(proposals: ProposalSet, cfg: SafetyConfig = SafetyConfig())
     stops = (v_unc[:, 1:] < 0.0) & (vk > 0.0)
     ds = np.where(stops, vk * vk / (2.0 * np.maximum(-a_mean, 1e-9)), ds)
     ds = np.where(vk <= 0.0, 0.0, np.maximum(ds, 0.0))
-    s_tail = proposals.s[:, k1:k1 + 1] + np.concatenate(
+    s_tail = s_p[:, k1:k1 + 1] + np.concatenate(
         [np.zeros_like(a1), np.cumsum(ds, axis=1)], axis=1)
     # the realised acceleration is 0 once stopped
     a_mod_tail = np.where((v_tail <= 0.0) & (a_mod_tail < 0.0), 0.0, a_mod_tail)
-    v = np.concatenate([proposals.v[:, :k1], v_tail], axis=1)
-    s = np.concatenate([proposals.s[:, :k1], s_tail], axis=1)
+    v = np.concatenate([v_p[:, :k1], v_tail], axis=1)
+    s = np.concatenate([s_p[:, :k1], s_tail], axis=1)
     a = np.concatenate([a_p[:, :k1], a_mod_tail], axis=1)
     # positions along the proposal's own path (its samples are the path), exact up to k1
-    s_q = np.minimum(s, proposals.s)  # never beyond the proposal itself (float residue)
+    s_q = np.minimum(s, s_p)  # never beyond the proposal itself (float residue)
     xy = proposals.xy.copy()
     yaw = proposals.yaw.copy()
     if k1 + 1 < len(t):
-        xy[:, k1 + 1:], yaw[:, k1 + 1:] = along_rows(s_q[:, k1 + 1:], proposals.s,
-                                                     proposals.xy, proposals.yaw)
-    return ProposalSet(t=t, xy=xy, yaw=yaw, v=v, a=a, s=s_q, accel=proposals.accel,
+        xy[:, k1 + 1:], yaw[:, k1 + 1:] = along_rows(s_q[:, k1 + 1:], s_p, proposals.xy,
+                                                     proposals.yaw, inv)
+    return ProposalSet(t=t, xy=xy, yaw=yaw, v=v[inv], a=a[inv], s=s_q[inv], accel=proposals.accel,
                        radius=proposals.radius)
 
 
@@ -223,49 +250,31 @@ def _followers(ego_xy0, ego_yaw0, ego_length, ego_width, agents: PredictedAgents
     return kind_ok & (x < 0.0) & (np.abs(y) < 0.5 * (ego_width + agents.width)) & (dyaw < cfg.follower_yaw)
 
 
-def box_overlaps(ego_xy, ego_yaw, ego_length, ego_width, agents: PredictedAgents,
-                 *, pre: Frames | None = None) -> np.ndarray:
-    """(P, T) bool: the ego box overlaps (or touches) some valid agent box.
-
-    Separating-axis test on the 4 rectangle axes, dense over (pairs (t, n) that can overlap
-    some proposal at t) x proposals, with cos / sin tables instead of per-pair trig.
-    ``pre``: :func:`driveirl.planning.ahead.frames` of the same ego and agents.
-    """
-    P, T = ego_yaw.shape
-    out = np.zeros((P, T), bool)
-    if P == 0 or T == 0 or not np.any(agents.valid):
-        return out
-    if pre is None:
-        pre = frames(ego_xy, ego_yaw, agents)
-    vi = pre.idx_valid
+def overlapping(nr: Near, ego_length: float, ego_width: float) -> np.ndarray:
+    """(M,) bool: the ego box overlaps (or touches) the road-user box of each triple of ``nr``.
+    Separating-axis test on the 4 rectangle axes (the road user's two only where the ego's do
+    not separate the boxes)."""
     hle, hwe = 0.5 * float(ego_length), 0.5 * float(ego_width)
-    hla_n = 0.5 * np.asarray(agents.length, float)[vi]
-    hwa_n = 0.5 * np.asarray(agents.width, float)[vi]
-    a_xy = agents.xy[vi]
-    t_i, n_i = candidate_pairs(ego_xy, pre.ref, pre.dpsi, a_xy, -(hle + pre.ex_m),
-                               hle + pre.ex_m, hwe + pre.ey_m)
-    if t_i.size == 0:
-        return out
-    ce, se = pre.ceT[t_i], pre.seT[t_i]  # (K, P)
-    dx = a_xy[n_i, t_i, 0][:, None] - pre.xT[t_i]
-    dy = a_xy[n_i, t_i, 1][:, None] - pre.yT[t_i]
-    ay = agents.yaw[vi][n_i, t_i]
-    ca, sa = np.cos(ay)[:, None], np.sin(ay)[:, None]
-    hla, hwa = hla_n[n_i][:, None], hwa_n[n_i][:, None]
-    cd = np.abs(ca * ce + sa * se)  # |cos(agent yaw - ego yaw)|
-    sd = np.abs(sa * ce - ca * se)
-    # axes of the ego box
-    sep = np.abs(dx * ce + dy * se) - hle - (hla * cd + hwa * sd)
-    sep = np.maximum(sep, np.abs(dy * ce - dx * se) - hwe - (hla * sd + hwa * cd))
-    # axes of the agent box
-    sep = np.maximum(sep, np.abs(dx * ca + dy * sa) - hla - (hle * cd + hwe * sd))
-    sep = np.maximum(sep, np.abs(dy * ca - dx * sa) - hwa - (hle * sd + hwe * cd))
-    hit = sep <= 0.0  # (K, P)
-    if not np.any(hit):
-        return out
-    kk, pp = np.nonzero(hit)
-    out[pp, t_i[kk]] = True
-    return out
+    hit = np.zeros(nr.p.size, bool)
+    cand = np.flatnonzero(np.maximum(np.abs(nr.cx) - hle - nr.ex, np.abs(nr.cy) - hwe - nr.ey) <= 0.0)
+    if cand.size:
+        dx, dy, ca, sa = nr.dx[cand], nr.dy[cand], nr.ca[cand], nr.sa[cand]
+        cd, sd = np.abs(nr.cr[cand]), np.abs(nr.sr[cand])
+        sep = np.maximum(np.abs(dx * ca + dy * sa) - nr.hla[cand] - (hle * cd + hwe * sd),
+                         np.abs(dy * ca - dx * sa) - nr.hwa[cand] - (hle * sd + hwe * cd))
+        hit[cand] = sep <= 0.0
+    return hit
+
+
+def box_overlaps(ego_xy, ego_yaw, ego_length, ego_width, agents: PredictedAgents) -> np.ndarray:
+    """(P, T) bool: the ego box overlaps (or touches) some valid agent box."""
+    P, T = np.shape(ego_yaw)
+    hle, hwe = 0.5 * float(ego_length), 0.5 * float(ego_width)
+    nr = near(ego_xy, ego_yaw, agents, -hle, hle, hwe)
+    out = np.zeros(P * T, bool)
+    hit = overlapping(nr, ego_length, ego_width)
+    out[nr.p[hit] * T + nr.t[hit]] = True
+    return out.reshape(P, T)
 
 
 def safety_filter(
@@ -289,26 +298,31 @@ def safety_filter(
         if np.any(fol):
             checked = replace(world, valid=np.asarray(world.valid, bool) & ~fol)
 
-    pre = frames(mod.xy, mod.yaw, checked) if np.any(checked.valid) else None
-
-    # Check 1: distance to the track ahead
-    ah = track_ahead(mod.xy, mod.yaw, ego_length, ego_width, checked,
-                     lateral_margin=cfg.lateral_margin, max_range=cfg.gap_range, pre=pre)
     moving = can_be_at_fault(mod.v, mod.a, cfg.stopped_speed)  # (P, T)
     if not cfg.check_now and T:
         moving[:, 0] = False  # the present is no choice
-    min_gap = np.where(moving, ah.gap, np.inf).min(axis=1) if T else np.full(P, np.inf)
+    # one geometry pass for both checks: the triples whose boxes can meet the ego box or the
+    # corridor ahead of it within gap_range, while the ego moves
+    hl, c = 0.5 * float(ego_length), 0.5 * float(ego_width) + cfg.lateral_margin
+    nr = near(mod.xy, mod.yaw, checked, -hl, hl + cfg.gap_range, max(c, 0.5 * float(ego_width)))
+    m = moving.ravel()[nr.p * T + nr.t]
+    p, t = nr.p[m], nr.t[m]
+
+    # Check 1: distance to the track ahead
+    min_gap = np.full(P, np.inf)
+    np.minimum.at(min_gap, p, ahead_gaps(nr, ego_length, c, cfg.gap_range)[m])
     # at most min_gap: how deep a proposal runs into the box ahead is the overlap term's business
     # (a negative gap rewarded driving through an obstacle over stopping in it)
     gap_violation = np.maximum(cfg.min_gap - np.maximum(min_gap, 0.0), 0.0)
 
     # Check 2: box overlap
-    hit = box_overlaps(mod.xy, mod.yaw, ego_length, ego_width, checked, pre=pre) & moving
+    hit = overlapping(nr, ego_length, ego_width)[m]
     dt = float(proposals.t[1] - proposals.t[0]) if T > 1 else 0.0
-    collision = hit.any(axis=1)
     # overlap counts from the first contact to the end of the horizon: an earlier contact is
     # worse, and driving through an obstacle (a short overlap) is no better than stopping in it
-    first = np.where(collision, hit.argmax(axis=1), T)
+    first = np.full(P, T)
+    np.minimum.at(first, p[hit], t[hit])
+    collision = first < T
     violation = gap_violation + cfg.collision_weight * (T - first) * dt
     violation = np.where(collision & (violation <= 0.0), 1e-6, violation)
     safe = (gap_violation <= 0.0) & ~collision

@@ -39,6 +39,32 @@ class TTCCheckConfig:
     kinds: tuple[int, ...] = (int(AgentKind.PEDESTRIAN), int(AgentKind.CYCLIST))
 
 
+def _reach(ego_length, ego_width, length, width):
+    """[m] sum of the bounding-circle radii of the ego's and the road users' boxes."""
+    return 0.5 * np.hypot(ego_length, ego_width) + 0.5 * np.hypot(length, width)
+
+
+def _swept(xy, c, s, v, bound):
+    """Per-axis bounds (lo, hi) (..., 2) [m] of centres xy (..., 2) moved by v * tau, tau in
+    [0, bound] [s], along the heading (cos c, sin s)."""
+    step = (v * bound)[..., None] * np.stack([c, s], axis=-1)
+    return xy + np.minimum(step, 0.0), xy + np.maximum(step, 0.0)
+
+
+def _reachable(ai, exy, ec, es, ev, predicted: PredictedAgents, ks, ego_length, ego_width, bound):
+    """The road users of ``ai`` whose centre can come within reach (:func:`_reach`) of some
+    proposal's projected centre within ``bound`` [s] at some checked state (ego states exy
+    (P, K, 2), cos / sin of the yaw ec, es and speeds ev (P, K)): an exact pre-filter on the
+    bounds of the swept centres, all proposals at once."""
+    e_lo, e_hi = _swept(exy, ec, es, ev, bound)
+    e_lo, e_hi = e_lo.min(axis=0), e_hi.max(axis=0)  # (K, 2)
+    axy, ayaw, av = (np.take(x[ai], ks, axis=1) for x in (predicted.xy, predicted.yaw, predicted.v))
+    a_lo, a_hi = _swept(axy, np.cos(ayaw), np.sin(ayaw), np.abs(av), bound)  # (N, K, 2)
+    gap = np.maximum(a_lo - e_hi, e_lo - a_hi).max(axis=-1)  # (N, K) [m]
+    reach = _reach(ego_length, ego_width, predicted.length[ai], predicted.width[ai])
+    return ai[(gap <= reach[:, None] + 1e-6).any(axis=1)]
+
+
 def ttc_violations(proposals: ProposalSet, predicted: PredictedAgents, n_agents: int,
                    ego_length: float, ego_width: float,
                    cfg: TTCCheckConfig = TTCCheckConfig(), rows: np.ndarray | None = None) -> np.ndarray:
@@ -57,28 +83,32 @@ def ttc_violations(proposals: ProposalSet, predicted: PredictedAgents, n_agents:
     stride = max(int(round(cfg.states_step_s / dt)), 1)
     ks = np.arange(stride, len(t), stride)
     ks = ks[t[ks] <= cfg.states_horizon_s + 1e-9]
-    ok_agent = np.asarray(predicted.valid[:n], bool) & np.isin(predicted.kind[:n], cfg.kinds)
+    kind = np.asarray(predicted.kind[:n])
+    ok_agent = np.asarray(predicted.valid[:n], bool) & np.logical_or.reduce([kind == k for k in cfg.kinds])
     if ks.size == 0 or not ok_agent.any():
         return out
-    ai = np.flatnonzero(ok_agent)
-    exy, eyaw, ev = proposals.xy[sel][:, ks], proposals.yaw[sel][:, ks], proposals.v[sel][:, ks]  # (P, K, ..)
-    axy, ayaw = predicted.xy[ai][:, ks], predicted.yaw[ai][:, ks]  # (N, K, ..)
-    av = np.abs(predicted.v[ai][:, ks])
-    alen, awid = predicted.length[ai], predicted.width[ai]
     taus = np.arange(int(np.floor(cfg.bound_s / cfg.projection_step_s + 1e-9)) + 1) * cfg.projection_step_s
+    exy, eyaw, ev = (np.take(x[sel], ks, axis=1) for x in (proposals.xy, proposals.yaw, proposals.v))  # (P, K, ..)
+    ec, es = np.cos(eyaw), np.sin(eyaw)
+    ai = _reachable(np.flatnonzero(ok_agent), exy, ec, es, ev, predicted, ks, ego_length, ego_width, taus[-1])
+    if ai.size == 0:
+        return out
+    axy, ayaw, av = (np.take(x[ai], ks, axis=1) for x in (predicted.xy, predicted.yaw, predicted.v))  # (N, K, ..)
+    av = np.abs(av)
+    alen, awid = predicted.length[ai], predicted.width[ai]
 
     # candidate (proposal, state, agent) triples: the ego moves, the agent's centre is ahead,
     # and the bounding circles of the two projected boxes come within reach of each other over
     # tau in [0, bound] (the centres' relative motion is linear: a necessary condition)
     d = axy[None] - exy[:, None]  # (P, N, K, 2)
-    c, s = np.cos(eyaw)[:, None], np.sin(eyaw)[:, None]  # (P, 1, K)
+    c, s = ec[:, None], es[:, None]  # (P, 1, K)
     ahead = d[..., 0] * c + d[..., 1] * s > 0.0
     wx = (av * np.cos(ayaw))[None] - ev[:, None] * c  # relative velocity (P, N, K) [m/s]
     wy = (av * np.sin(ayaw))[None] - ev[:, None] * s
     ww = np.maximum(wx * wx + wy * wy, 1e-12)
     tau = np.clip(-(d[..., 0] * wx + d[..., 1] * wy) / ww, 0.0, taus[-1])
     dmin = np.hypot(d[..., 0] + wx * tau, d[..., 1] + wy * tau)
-    reach = 0.5 * np.hypot(ego_length, ego_width) + 0.5 * np.hypot(alen, awid)[None, :, None]
+    reach = _reach(ego_length, ego_width, alen, awid)[None, :, None]
     cand = ahead & (ev[:, None] > cfg.moving_speed) & (dmin <= reach)
     p_i, n_i, k_i = np.nonzero(cand)
     if p_i.size == 0:
