@@ -117,9 +117,9 @@ def interpolate_polyline(poly: np.ndarray, s: np.ndarray, s_query: np.ndarray):
     sq = np.clip(s_query, s[0], s[-1])
     x = np.interp(sq, s, poly[:, 0])
     y = np.interp(sq, s, poly[:, 1])
-    hd = polyline_headings(poly)
     k = np.clip(np.searchsorted(s, sq, side="right") - 1, 0, len(s) - 2)
-    return np.stack([x, y], axis=-1), hd[k]
+    d = poly[k + 1] - poly[k]  # polyline_headings(poly)[k], without the headings of every vertex
+    return np.stack([x, y], axis=-1), np.arctan2(d[..., 1], d[..., 0])
 
 
 def box_corners(xy: np.ndarray, yaw: np.ndarray, length, width) -> np.ndarray:

@@ -185,3 +185,15 @@ def test_dubins_segments_start_poses():
                                              [2.0, 2.0, np.pi / 2, 0.0, np.pi],
                                              [2.0, 5.0, np.pi / 2, 0.5, np.pi + 3.0]], atol=1e-9)
     assert p.turning() == pytest.approx(np.pi)
+
+
+def test_interpolate_polyline_headings_are_those_of_the_segment_it_lands_on():
+    from driveirl.geometry import arc_length, interpolate_polyline, polyline_headings
+
+    rng = np.random.default_rng(5)
+    poly = np.cumsum(rng.normal(size=(120, 2)), axis=0)
+    s = arc_length(poly)
+    q = rng.uniform(-5.0, s[-1] + 5.0, 400)
+    _, hd = interpolate_polyline(poly, s, q)
+    k = np.clip(np.searchsorted(s, np.clip(q, s[0], s[-1]), side="right") - 1, 0, len(s) - 2)
+    assert np.array_equal(hd, polyline_headings(poly)[k])  # bit for bit, the clamped ends included
