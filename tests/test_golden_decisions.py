@@ -1,6 +1,8 @@
-"""The planner makes the golden decisions: the same choice and safe mask on every recorded input,
-scores within 1e-4 (issue 19). Inputs were recorded from closed-loop runs of every scenario
-family (tools/record_golden_decisions.py); no SUMO here, only the planner."""
+"""The planner makes the golden decisions (issue 19): on every recorded input the same choice
+(the same index, or a proposal bit-identical to the golden one: duplicates tie to 1e-6 and the
+index among them is arbitrary), the same safe mask, and scores within 1e-4. Inputs were
+recorded from closed-loop runs of every scenario family (tools/record_golden_decisions.py); no
+SUMO here, only the planner."""
 from pathlib import Path
 
 import numpy as np
@@ -30,10 +32,13 @@ def test_the_planner_makes_the_golden_decisions(blob, config):
     spec = blob["planners"][config]
     mismatches = []
     for seq, want in zip(blob["sequences"], blob["results"][config]):
-        got = golden.decisions(lambda: make_planner(spec["planner"], spec["options"]), golden.decode(seq))
+        got = golden.decisions(lambda: make_planner(spec["planner"], spec["options"]), golden.decode(seq), proposals=True)
         for i, (g, w) in enumerate(zip(got, want)):
             where = f"{seq['name']} input {i}"
-            if g["chosen"] != w["chosen"] or g["status"] != w["status"]:
+            same = g["chosen"] == w["chosen"] or (  # a duplicate of the golden choice: the same trajectory
+                g["chosen"] >= 0 and w["chosen"] >= 0
+                and np.array_equal(g["proposals_xy"][g["chosen"]], g["proposals_xy"][w["chosen"]]))
+            if not same or g["status"] != w["status"]:
                 mismatches.append(f"{where}: chose {g['chosen']} ({g['status']}), golden {w['chosen']} ({w['status']})")
             elif not np.array_equal(g["safe"], w["safe"]):
                 mismatches.append(f"{where}: safe mask differs at {np.flatnonzero(g['safe'] != w['safe']).tolist()}")

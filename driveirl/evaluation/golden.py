@@ -6,7 +6,9 @@ the run (``tools/record_golden_decisions.py`` records them with SUMO; nothing he
 Replaying a sequence feeds its inputs, in order, to a fresh planner after ``reset(map, route)``,
 so the planner's own state (its tracked route position) evolves the same way on every replay.
 The decisions kept per input: the chosen index, the safe mask, the scores (-inf where filtered)
-and the status.
+and the status. The same choice is the same trajectory: where proposals are duplicates (two
+accelerations or radii that give the same path, bit for bit), scores equal to 1e-6 make the
+index among them arbitrary, so the test accepts any index whose proposal is bit-identical.
 
 Storage: one ``pickle`` of plain dicts, lists, tuples, numbers, strings and numpy arrays
 (no classes of this project, so renaming one does not break the file), lzma-compressed. A
@@ -98,8 +100,9 @@ def decode(seq: dict) -> Sequence:
     return Sequence(seq["name"], base, route, inputs)
 
 
-def decisions(planner_factory: Callable[[], object], seq: Sequence) -> list[dict]:
-    """Replay one sequence on a fresh planner: per input, {chosen, safe, scores, status}."""
+def decisions(planner_factory: Callable[[], object], seq: Sequence, proposals: bool = False) -> list[dict]:
+    """Replay one sequence on a fresh planner: per input, {chosen, safe, scores, status}, and
+    with ``proposals`` the proposals' xy (P, T, 2) [m] too (not stored in the golden file)."""
     planner = planner_factory()
     planner.reset(seq.map, seq.route)
     out = []
@@ -108,6 +111,8 @@ def decisions(planner_factory: Callable[[], object], seq: Sequence) -> list[dict
         out.append({"chosen": int(res.chosen), "status": str(getattr(res.status, "value", res.status)),
                     "safe": None if res.safe_mask is None else np.asarray(res.safe_mask, bool).copy(),
                     "scores": None if res.scores is None else np.asarray(res.scores, np.float64).copy()})
+        if proposals:
+            out[-1]["proposals_xy"] = res.proposals_xy
     return out
 
 
