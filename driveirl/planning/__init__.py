@@ -17,6 +17,7 @@ In pipeline order:
 8. ``features``   TTC, ACCInfo, MaxJerk, MaxLateralAccel, PastCoupling, SpeedLimit per proposal
    (``ttc_feature`` the TTC's box tests, ``timegrid`` the sampling on the proposals' time grid);
 9. ``model``      the scoring network (per-feature LSTMs, self-attention) and its checkpoints;
+   ``scoring``    its numpy inference in the planner (no per-op dispatch; torch trains);
 10. ``planner``   ``DriveIRLPlanner``: the stages above, route keeping, the choice, the fallback.
 
 ``alloc`` tunes glibc's allocator for the hot path. Imports: the top of ``driveirl`` (``api``,

@@ -38,7 +38,8 @@ is 85,316. The paper's architecture (an LSTM per feature) has the same property.
 
 Sequence lengths with the default ``FeatureConfig`` (6, 6, 1, 1, 16, 6): 36 LSTM steps.
 In eval mode without autograd the base model uses a reassociated, cheaper evaluation of the
-attention and heads (``_forward_fused``, same function; see the comment there).
+attention and heads (``_forward_fused``, same function; see the comment there). The planner
+scores base models with ``driveirl.planning.scoring`` (numpy, the same function again).
 
 Ablation variants (``ModelConfig.arch``): "monofeature_fc" - per-feature BatchNorm, all
 features flattened and concatenated, one fully connected network (widths 256, 112, 1,

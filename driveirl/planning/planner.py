@@ -140,8 +140,10 @@ class DriveIRLPlanner:
 
         self._features = _features
         self.feature_cfg = feature_cfg
+        self._numpy_scorer = None  # the model's numpy inference (scoring.py), weights as loaded
         if scorer is None:
             from driveirl.planning import model as _model
+            from driveirl.planning import scoring as _scoring
 
             path = Path(checkpoint) if checkpoint is not None else _model.default_checkpoint_path()
             if path is not None:
@@ -159,6 +161,9 @@ class DriveIRLPlanner:
                               "using the checkpoint's", UserWarning, stacklevel=2)
             self.feature_cfg = self.model.feature_cfg
             self.model.eval()
+            self._numpy_scorer = _scoring.NumpyScorer(self.model) if _scoring.supports(self.model) else None
+            if torch_threads and self._numpy_scorer is not None:
+                _scoring.limit_blas_threads(int(torch_threads))
             if self.untrained:
                 warnings.warn(
                     "DriveIRLPlanner: the scoring network is UNTRAINED "
@@ -317,7 +322,9 @@ class DriveIRLPlanner:
             if isinstance(out, torch.Tensor):
                 out = out.detach().double().numpy()
             return np.asarray(out, float).reshape(-1)
-        with torch.inference_mode():
+        if self._numpy_scorer is not None:
+            return self._numpy_scorer(feats)
+        with torch.inference_mode():  # architectures scoring.py does not run
             return np.asarray(self.model(feats).double().numpy(), float).reshape(-1)
 
     def _track_route(self, route: Route, ego) -> float:

@@ -1,0 +1,242 @@
+"""Numpy inference of the base ``ScoringNetwork`` in eval mode (the planner's scorer).
+
+The same function as ``ScoringNetwork.forward`` in eval mode, without torch's per-op dispatch
+(about 1.7 ms per plan call even for one proposal). ``NumpyScorer(model)`` rearranges a
+snapshot of the weights once (rebuild it after changing them):
+
+* BatchNorm (eval: an affine map per input channel) is x - mean, the rest folded into the
+  LSTM input weights; the biases are folded into the recurrent and feed-forward weights (the
+  state carries a row of ones).
+* All feature LSTMs run in one loop, right-aligned in time: features sorted by length, a
+  feature of length L joins at step T - L from the zero state (T the longest length), so a
+  step is one stacked (n, 4H, H + 1) x (n, H + 1, B) matmul over the n features active by
+  then, batch last (the gates are contiguous blocks). The input projections x W_ih of all
+  steps are one matmul per feature before the loop. Gates use sigmoid(z) = 1 / (1 + exp(-z))
+  and tanh(z) = 2 sigmoid(2 z) - 1 with the signs and factors in the weights: one exp for
+  the four gates; the cell's tanh stays np.tanh (more accurate near 0).
+* Steps whose inputs are the same in every row so far (past_coupling's ego past) run on one
+  row; identical proposals are scored once (exact ties stay ties: a BLAS result can depend
+  on the row's position in the batch).
+* Attention and heads use the reassociated form of ``ScoringNetwork._forward_fused`` (weight
+  products precomputed), generalised to unmasked queries (a query reads every embedding
+  channel); the query bias and the residual's head terms ride along as extra columns of the
+  value-side matmul.
+
+Supported: arch "base" with any ``FeatureConfig`` (disabled features, other lengths),
+``input_norm``, ``attention_mask`` and ``residual`` on or off, other widths and head counts.
+``supports(model)`` is False for the "monofeature_fc" and "siloed_fc" ablations: the planner
+scores those with torch. float32 like torch: differences to torch up to 9e-6 on the golden
+planner inputs (scores of magnitude ~10; torch's own float32 error is about as large); in
+float64 (``dtype``) it gives the float64 torch model's scores to ~1e-14.
+
+The planner calls ``limit_blas_threads`` (its ``torch_threads``): numpy's BLAS would otherwise
+spread the larger matmuls over every core.
+"""
+from __future__ import annotations
+
+import numpy as np
+import torch
+from threadpoolctl import threadpool_limits
+
+from driveirl.planning.model import ScoringNetwork
+
+
+def limit_blas_threads(n: int) -> None:
+    """Cap numpy's BLAS threads process-wide (threadpoolctl), like ``torch.set_num_threads``:
+    the scorer's matmuls are small, and on a busy machine a multi-threaded one waits for
+    descheduled workers (measured: scoring 3-4x slower)."""
+    threadpool_limits(limits=int(n), user_api="blas")
+
+
+def supports(model: ScoringNetwork) -> bool:
+    """Whether ``NumpyScorer`` can run this model's architecture."""
+    return model.cfg.arch == "base"
+
+
+def _np(t: torch.Tensor) -> np.ndarray:
+    return t.detach().cpu().double().numpy()
+
+
+def _norm_affine(model: ScoringNetwork, name: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Eval-mode input normalisation of one feature as (x - mean) * scale + shift, each (D,)."""
+    bn = model.norm[name].bn
+    d = model.shapes[name][1]
+    if bn is None:
+        return np.zeros(d), np.ones(d), np.zeros(d)
+    return _np(bn.running_mean), _np(bn.weight) / np.sqrt(_np(bn.running_var) + bn.eps), _np(bn.bias)
+
+
+def _lstm_weights(lstm: torch.nn.LSTM, scale: np.ndarray, shift: np.ndarray):
+    """One LSTM in the form ``NumpyScorer._step`` runs, on x - mean with the rest of the
+    normalisation folded in: W_ih (4H, D) and (W_hh | b) (4H, H + 1), for the state (h, 1);
+    gate rows (i, f, o, g) times (-1, -1, -1, -2), so that 1 / (1 + exp(row)) is sigmoid(z) for
+    i, f, o and sigmoid(2 z) = (1 + tanh(z)) / 2 for g. (Folding the mean in too would cancel
+    badly in float32 where the variance is ~0: scale ~ 1 / sqrt(eps).)"""
+    H = lstm.hidden_size
+    order = np.r_[0:2 * H, 3 * H:4 * H, 2 * H:3 * H]  # torch's (i, f, g, o) -> (i, f, o, g)
+    k = np.r_[np.full(3 * H, -1.0), np.full(H, -2.0)][:, None]
+    w_ih = _np(lstm.weight_ih_l0)[order]
+    b = (_np(lstm.bias_ih_l0) + _np(lstm.bias_hh_l0))[order] + w_ih @ shift
+    return k * w_ih * scale, k * np.c_[_np(lstm.weight_hh_l0)[order], b]
+
+
+def _common_steps(xt: np.ndarray) -> int:
+    """How many leading steps of a (D, L, B) sequence are the same in all B rows."""
+    differs = (xt != xt[..., :1]).any(axis=2).any(axis=0)  # (L,)
+    return int(np.argmax(np.append(differs, True)))
+
+
+def _attention_weights(model: ScoringNetwork, names: tuple[str, ...]):
+    """Weight products of the reassociated attention + heads (model.py), features in ``names``
+    order: query channels (F, S), A (F, S, H*E), G (E, F*H + H [+ F]): the value side g, the
+    query bias side a, then the heads' weights when residual; const (F,)."""
+    c, F = model.cfg, len(names)
+    E, H = c.embed_dim, c.num_heads
+    d = E // H
+    pos = [model.names.index(n) for n in names]  # each feature's query slot
+    slot = E // F
+    chans = np.array([np.arange(i * slot, (i + 1) * slot) if c.attention_mask else np.arange(E)
+                      for i in pos])  # (F, S)
+    W, b = _np(model.attn.in_proj_weight), _np(model.attn.in_proj_bias)
+    Wq, Wk, Wv = (W[k * E:(k + 1) * E].reshape(H, d, E) for k in range(3))
+    bq, bv = b[:E].reshape(H, d), b[2 * E:].reshape(H, d)
+    scale = 1.0 / np.sqrt(d)
+    # A[i, s, h, e] = (Wk^h^T Wq^h)[e, chans_i[s]] / sqrt(d); a[h] = Wk^h^T bq^h / sqrt(d)
+    A = np.einsum("hde,hdfs->fshe", Wk, Wq[:, :, chans]) * scale
+    a = np.einsum("hde,hd->he", Wk, bq) * scale
+    hw = np.stack([_np(model.head[n].weight[0]) for n in names])  # (F, E)
+    hb = np.array([_np(model.head[n].bias)[0] for n in names])
+    u = hw @ _np(model.attn.out_proj.weight)  # (F, E): W_o^T h_i
+    g = np.einsum("fhd,hde->fhe", u.reshape(F, H, d), Wv).reshape(F * H, E)
+    const = hw @ _np(model.attn.out_proj.bias) + hb + (u.reshape(F, H, d) * bv).sum((1, 2))
+    G = np.concatenate([g, a, hw] if c.residual else [g, a])
+    return chans, A.reshape(F, -1, H * E), G.T, const
+
+
+def _ff_weights(model: ScoringNetwork, names: tuple[str, ...], chans: np.ndarray) -> np.ndarray:
+    """The feed-forward layers on (h, 1), each with its query channels again: (F, H + 1, E + S)."""
+    w = np.stack([np.r_[_np(ff[0].weight).T, _np(ff[0].bias)[None]]
+                  for ff in (model.ff_in[n] for n in names)])
+    return np.concatenate([w, np.take_along_axis(w, chans[:, None], 2)], 2)
+
+
+class NumpyScorer:
+    """Eval-mode rewards of a base ``ScoringNetwork``: ``scorer(features) -> (B,) float64``
+    for a dict of (B, L_i, D_i) arrays or CPU tensors (``compute_features``' output)."""
+
+    def __init__(self, model: ScoringNetwork, dtype=np.float32):
+        if not supports(model):
+            raise ValueError(f"NumpyScorer: arch {model.cfg.arch!r} is not supported")
+        length = {n: l for n, (l, _) in model.shapes.items()}
+        self.names = tuple(sorted(model.names, key=lambda n: -length[n]))  # stable: ties keep order
+        T = length[self.names[0]]
+        self.starts = np.array([T - length[n] for n in self.names])  # (F,) step each feature joins
+        self.active = np.searchsorted(self.starts, np.arange(T), side="right")  # (T,) features live
+        norm = [_norm_affine(model, n) for n in self.names]
+        lstm = [_lstm_weights(model.lstm[n], scale, shift) for n, (_, scale, shift) in zip(self.names, norm)]
+        chans, A, G, const = _attention_weights(model, self.names)
+        self.dtype = dtype
+        self.mean = [self._cast(mean[:, None, None]) for mean, _, _ in norm]  # (D, 1, 1)
+        self.w_ih = [self._cast(w) for w, _ in lstm]  # (4H, D)
+        self.w_hb = self._cast(np.stack([w for _, w in lstm]))  # (F, 4H, H + 1)
+        self.w_ff = self._cast(_ff_weights(model, self.names, chans))
+        self.A, self.G, self.const = self._cast(A), self._cast(G), self._cast(const)
+        self.w = self._cast(_np(model.w)[[model.names.index(n) for n in self.names]])
+        c = model.cfg
+        self.embed_dim, self.heads, self.residual = c.embed_dim, c.num_heads, c.residual
+
+    def _cast(self, x: np.ndarray) -> np.ndarray:
+        return np.ascontiguousarray(x, dtype=self.dtype)
+
+    def __call__(self, features: dict) -> np.ndarray:
+        xs, inverse = self._distinct_rows(features)
+        with np.errstate(over="ignore"):  # exp overflowing to inf is a gate saturating: 0
+            r = np.tanh(self._pre_activation(self._embed(self._lstm_last(xs)))) @ self.w
+        return r.astype(np.float64)[inverse]
+
+    def _distinct_rows(self, features: dict) -> tuple[list[np.ndarray], np.ndarray]:
+        """The distinct proposals' features, in ``names`` order, and each proposal's index among
+        them: identical proposals score identically (ties stay exact ties, while a BLAS result
+        may depend on the row's position in the batch)."""
+        xs = [np.asarray(features[n], self.dtype) for n in self.names]
+        rows = np.concatenate([x.reshape(len(x), x.shape[1] * x.shape[2]) for x in xs], axis=1)
+        keys = rows.view(np.dtype((np.void, rows.shape[1] * rows.itemsize))).ravel()
+        _, first, inverse = np.unique(keys, return_index=True, return_inverse=True)
+        if len(first) == len(keys):  # all distinct: keep the order, skip the copies
+            return xs, np.arange(len(keys))
+        return [x[first] for x in xs], inverse
+
+    def _lstm_last(self, xs: list[np.ndarray]) -> np.ndarray:
+        """Last hidden state of every feature's LSTM, with a row of ones: (h, 1) (F, H + 1, B),
+        from the (B, L, D) inputs. While every row has had the same inputs (the ego's past in
+        past_coupling) only row 0 is run."""
+        F, H4, H1 = self.w_hb.shape
+        H, T, B = H1 - 1, len(self.active), len(xs[0])
+        xz = np.empty((F, H4, T * B), self.dtype)  # x W_ih, columns (step, row)
+        common = T  # steps with the same inputs in every row
+        for k, x in enumerate(xs):
+            xt = np.subtract(x.transpose(2, 1, 0), self.mean[k], order="C")  # (D, L, B)
+            np.matmul(self.w_ih[k], xt.reshape(len(xt), -1), out=xz[k, :, self.starts[k] * B:])
+            if self.starts[k] < common:
+                common = min(common, self.starts[k] + _common_steps(xt))
+        h = np.zeros((F, H1, B), self.dtype)
+        h[:, H] = 1.0
+        c = np.zeros((F, H, B), self.dtype)
+        steps = list(enumerate(self.active))
+        for t, n in steps[:common]:
+            self._step(xz[:n, :, t * B:t * B + 1], h[:n, :, :1], c[:n, :, :1])
+        h[..., 1:], c[..., 1:] = h[..., :1], c[..., :1]
+        for t, n in steps[common:]:
+            self._step(xz[:n, :, t * B:(t + 1) * B], h[:n], c[:n])
+        return h
+
+    def _step(self, xz: np.ndarray, h: np.ndarray, c: np.ndarray) -> None:
+        """One LSTM step of n features in place on (h, 1) (n, H + 1, b) and the half cell state
+        c / 2 (n, H, b); sigmoid(z) = 1 / (1 + exp(-z)) and tanh(z) = 2 sigmoid(2 z) - 1 for the
+        gates (the signs and factors are in the weights); xz (n, 4H, b)."""
+        H = c.shape[1]
+        u = np.matmul(self.w_hb[:len(h)], h)
+        u += xz
+        np.exp(u, out=u)
+        u += 1.0
+        np.reciprocal(u, out=u)  # i, f, o, sigmoid(2 z_g) = (1 + g) / 2
+        i, f, o, g = u[:, :H], u[:, H:2 * H], u[:, 2 * H:3 * H], u[:, 3 * H:]
+        g -= 0.5
+        g *= i
+        c *= f
+        c += g  # c / 2 = f c / 2 + i g / 2
+        h = h[:, :H]
+        np.multiply(c, 2.0, out=h)
+        np.tanh(h, out=h)
+        h *= o
+
+    def _embed(self, h: np.ndarray) -> np.ndarray:
+        """Attention embeddings e_i = ReLU(h_i W_ff + b), then e_i's query channels, from (h, 1)
+        (F, H + 1, B): (F, B, E + S)."""
+        e = np.matmul(h.transpose(0, 2, 1), self.w_ff)
+        return np.maximum(e, 0.0, out=e)
+
+    def _pre_activation(self, eq: np.ndarray) -> np.ndarray:
+        """Every head's input h_i . z_i + c_i (B, F) (model.py's fused form); eq from ``_embed``."""
+        F, B, _ = eq.shape
+        E, H = self.embed_dim, self.heads
+        e, q = eq[..., :E], eq[..., E:]
+        qk = np.empty((B, F, H * E), self.dtype)  # [b, i, h*E + e]
+        np.matmul(q, self.A, out=qk.transpose(1, 0, 2))
+        # [j, b, i*H + h] = g_ih . e_j, then a_h . e_j, then head_j . e_j
+        ge = (e.reshape(F * B, E) @ self.G).reshape(F, B, self.G.shape[1])
+        scores = np.empty((F, B, F * H), self.dtype)  # [j, b, i*H + h]: the softmax axis first
+        np.matmul(e.transpose(1, 0, 2), qk.reshape(B, F * H, E).transpose(0, 2, 1),
+                  out=scores.transpose(1, 0, 2))
+        by_head = scores.reshape(F, B, F, H)
+        by_head += ge[:, :, None, F * H:F * H + H]
+        scores -= scores.max(axis=0)
+        np.exp(scores, out=scores)
+        scores /= scores.sum(axis=0)
+        scores *= ge[..., :F * H]
+        pre = by_head.sum(axis=(0, 3))
+        pre += self.const
+        if self.residual:
+            i = np.arange(F)
+            pre += ge[i, :, F * H + H + i].T  # e_i . head_i
+        return pre
