@@ -13,9 +13,20 @@ import numpy as np
 from driveirl.api import Route
 
 
+_TWO_PI = 2.0 * np.pi
+
+
 def wrap_angle(a: np.ndarray | float) -> np.ndarray:
-    """Principal value of an angle in [-pi, pi) [rad]."""
-    return (np.asarray(a) + np.pi) % (2.0 * np.pi) - np.pi
+    """Principal value of an angle in [-pi, pi) [rad]: (a + pi) % (2 pi) - pi, bit for bit, but
+    without the slow float modulo where a + pi lies in [-2 pi, 4 pi) (e.g. differences of
+    wrapped angles): there the modulo is one exact subtraction or the same rounded addition."""
+    y = np.asarray(a, float) + np.pi
+    if y.size and not (y.min() >= -_TWO_PI and y.max() < 2.0 * _TWO_PI):  # NaN, inf, far out
+        return y % _TWO_PI - np.pi
+    y -= _TWO_PI * (y >= _TWO_PI)
+    y += _TWO_PI * (y < 0.0)
+    y -= np.pi
+    return y
 
 
 def arc_length(poly: np.ndarray) -> np.ndarray:

@@ -7,7 +7,7 @@ import torch
 
 from driveirl.api import Agents, EgoState, MapContext, PlannerInput, Route
 from driveirl.planning.features import FEATURE_NAMES, FeatureConfig, collate_features, compute_features
-from driveirl.planning.ttc_feature import box_separation
+from driveirl.geometry import box_separation
 from driveirl.geometry import box_corners, boxes_overlap, wrap_angle
 from driveirl.planning.proposals import PredictedAgents, ProposalSet
 

@@ -197,3 +197,19 @@ def test_interpolate_polyline_headings_are_those_of_the_segment_it_lands_on():
     _, hd = interpolate_polyline(poly, s, q)
     k = np.clip(np.searchsorted(s, np.clip(q, s[0], s[-1]), side="right") - 1, 0, len(s) - 2)
     assert np.array_equal(hd, polyline_headings(poly)[k])  # bit for bit, the clamped ends included
+
+
+def test_wrap_angle_is_the_modulo_formula_bit_for_bit():
+    from driveirl.geometry import wrap_angle
+
+    def modulo(a):
+        return (np.asarray(a) + np.pi) % (2.0 * np.pi) - np.pi
+
+    rng = np.random.default_rng(0)
+    edges = [np.pi, -np.pi, 3 * np.pi, -3 * np.pi, np.nextafter(3 * np.pi, 0), 2 * np.pi, 0.0, -0.0,
+             1e-300, -1e-300, np.inf, -np.inf, np.nan]
+    for scale in (1.0, 3.0, 2 * np.pi, 3 * np.pi, 100.0):
+        x = np.concatenate([rng.uniform(-scale, scale, 20000), edges])
+        with np.errstate(invalid="ignore"):
+            np.testing.assert_array_equal(wrap_angle(x), modulo(x))
+    assert wrap_angle(np.array(3 * np.pi + 1.0)) == modulo(3 * np.pi + 1.0)

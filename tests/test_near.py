@@ -4,7 +4,7 @@ import pytest
 
 from driveirl.geometry import wrap_angle
 from driveirl.planning.ahead import ahead_gaps
-from driveirl.planning.near import near, wrap
+from driveirl.planning.near import near
 from driveirl.planning.proposals import PredictedAgents
 from driveirl.planning.safety import overlapping
 
@@ -73,14 +73,3 @@ def test_no_valid_road_user_or_no_proposal():
                            kind=ag.kind, valid=np.zeros(3, bool))
     assert near(xy, yaw, none, -BIG, BIG, BIG).p.size == 0
     assert near(xy[:0], yaw[:0], ag, -BIG, BIG, BIG).p.size == 0
-
-
-def test_wrap_is_wrap_angle_bit_for_bit():
-    rng = np.random.default_rng(0)
-    edges = [np.pi, -np.pi, 3 * np.pi, -3 * np.pi, np.nextafter(3 * np.pi, 0), 2 * np.pi, 0.0, -0.0,
-             1e-300, -1e-300, np.inf, -np.inf, np.nan]
-    for scale in (1.0, 3.0, 2 * np.pi, 3 * np.pi, 100.0):
-        x = np.concatenate([rng.uniform(-scale, scale, 20000), edges])
-        with np.errstate(invalid="ignore"):
-            np.testing.assert_array_equal(wrap(x), wrap_angle(x))
-    assert wrap(np.array(3 * np.pi + 1.0)) == wrap_angle(3 * np.pi + 1.0)

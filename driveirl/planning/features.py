@@ -87,8 +87,7 @@ import torch
 
 from driveirl.planning.ahead import track_ahead
 from driveirl.api import PlannerInput
-from driveirl.geometry import project_to_polyline
-from driveirl.planning.near import wrap
+from driveirl.geometry import project_to_polyline, wrap_angle
 from driveirl.planning.proposals import PredictedAgents, ProposalSet
 from driveirl.planning.timegrid import extend, grid_step, interp_weights, sample
 from driveirl.planning.ttc_feature import ttc_seconds
@@ -314,7 +313,7 @@ def compute_features(
 
     if "max_lat_accel" in en:
         if T > 1:
-            yaw_rate = wrap(np.diff(proposals.yaw, axis=1)) / np.diff(t)[None, :]
+            yaw_rate = wrap_angle(np.diff(proposals.yaw, axis=1)) / np.diff(t)[None, :]
             v_mid = 0.5 * (proposals.v[:, 1:] + proposals.v[:, :-1])
             alat = np.abs(v_mid * yaw_rate).max(axis=1)
         else:
@@ -335,7 +334,7 @@ def compute_features(
 
         def to_ego(x, y, yaw):
             dx, dy = x - ego.x, y - ego.y
-            return c * dx + s * dy, -s * dx + c * dy, wrap(yaw - ego.yaw)
+            return c * dx + s * dy, -s * dx + c * dy, wrap_angle(yaw - ego.yaw)
 
         px, py, pyaw = to_ego(past[:, 0], past[:, 1], past[:, 2])
         past_f = np.stack([px, py, pyaw, past[:, 3], past[:, 4]], axis=-1)  # (H, 5)

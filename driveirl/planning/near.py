@@ -51,19 +51,6 @@ class Near:
 TWO_PI = 2.0 * np.pi
 
 
-def wrap(a: np.ndarray) -> np.ndarray:
-    """``driveirl.geometry.wrap_angle`` bit for bit ((a + pi) % (2 pi) - pi, in [-pi, pi)),
-    without the slow float modulo where a + pi lies in [-2 pi, 4 pi) (e.g. differences of
-    wrapped angles): there the modulo is one exact subtraction or the same rounded addition."""
-    y = np.asarray(a, float) + np.pi
-    if y.size and not (y.min() >= -TWO_PI and y.max() < 2.0 * TWO_PI):  # NaN, inf, far out
-        return y % TWO_PI - np.pi
-    y -= TWO_PI * (y >= TWO_PI)
-    y += TWO_PI * (y < 0.0)
-    y -= np.pi
-    return y
-
-
 def _empty(idx_valid: np.ndarray) -> Near:
     z, zi = np.zeros(0), np.zeros(0, np.int64)
     return Near(zi, zi, zi, idx_valid, *([z] * 12))

@@ -73,7 +73,8 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from driveirl.planning.ahead import ahead_gaps
-from driveirl.planning.near import Near, near, wrap
+from driveirl.geometry import wrap_angle
+from driveirl.planning.near import Near, near
 from driveirl.api import AgentKind
 from driveirl.planning.proposals import PredictedAgents, ProposalSet
 
@@ -146,7 +147,7 @@ def along_rows(sq: np.ndarray, sp: np.ndarray, xy: np.ndarray, yaw: np.ndarray,
         out[..., i] = c0 + w * (fxy.take(2 * j + (2 + i)) - c0)
     fyaw = np.ascontiguousarray(yaw).ravel()
     h_0 = fyaw.take(j)
-    return out, wrap(h_0 + w * wrap(fyaw.take(j + 1) - h_0))
+    return out, wrap_angle(h_0 + w * wrap_angle(fyaw.take(j + 1) - h_0))
 
 
 def speed_profiles(proposals: ProposalSet) -> tuple[np.ndarray, np.ndarray]:

@@ -9,7 +9,7 @@ import math
 
 import numpy as np
 
-from driveirl.planning.near import wrap
+from driveirl.geometry import wrap_angle
 
 
 def grid_step(t: np.ndarray) -> float:
@@ -57,11 +57,11 @@ def sample(arr: np.ndarray, i0: np.ndarray, w: np.ndarray, angle: bool = False) 
         return np.repeat(arr, len(i0), axis=1)
     a0 = np.take(arr, i0, axis=1)
     if not w.any():
-        return wrap(a0) if angle else a0
+        return wrap_angle(a0) if angle else a0
     a1 = np.take(arr, i0 + 1, axis=1)
     ww = w.reshape((1, -1) + (1,) * (arr.ndim - 2))
     if angle:
-        return wrap(a0 + ww * wrap(a1 - a0))
+        return wrap_angle(a0 + ww * wrap_angle(a1 - a0))
     return a0 + ww * (a1 - a0)
 
 

@@ -38,12 +38,6 @@ def _sep_axes(dx, dy, ca, sa, hla, hwa, cb, sb, hlb, hwb) -> np.ndarray:
         np.abs(dy * cb - dx * sb) - hwb - (hla * sd + hwa * cd)])
 
 
-def box_separation(dx, dy, yaw_a, hla, hwa, yaw_b, hlb, hwb) -> np.ndarray:
-    """Signed separating-axis separation [m] of oriented boxes (max of ``_sep_axes``)."""
-    return _sep_axes(dx, dy, np.cos(yaw_a), np.sin(yaw_a), hla, hwa,
-                     np.cos(yaw_b), np.sin(yaw_b), hlb, hwb).max(axis=0)
-
-
 def _proposal_groups(fx: np.ndarray, fy: np.ndarray, size: int) -> np.ndarray:
     """Compact groups of <= size proposals, (G, S) indices, short groups padded with one of
     their own members. fx, fy (P,): a longitudinal / lateral position of each proposal (ego
