@@ -95,7 +95,7 @@ def test_bad_planners_and_out_fail_before_any_simulation(tmp_path, capsys):
     path = _write(tmp_path, BASE)
     rand, trunc = tmp_path / "rand.pt", tmp_path / "trunc.pt"
     rand.write_bytes(bytes(range(256)) * 8)
-    from driveirl.planning.model import default_checkpoint_path
+    from driveirl.planning.checkpoint import default_checkpoint_path
 
     trunc.write_bytes(default_checkpoint_path().read_bytes()[:5000])
     a_file = tmp_path / "a_file"

@@ -3,10 +3,10 @@ import math
 
 import numpy as np
 import pytest
-import torch
 
 from driveirl.api import Agents, EgoState, MapContext, PlannerInput, Route
-from driveirl.planning.features import FEATURE_NAMES, FeatureConfig, collate_features, compute_features
+from driveirl.planning.features import FEATURE_NAMES, FeatureConfig, compute_features
+from driveirl.planning.model import collate_features
 from driveirl.geometry import box_separation
 from driveirl.geometry import box_corners, boxes_overlap, wrap_angle
 from driveirl.planning.proposals import PredictedAgents, ProposalSet
@@ -80,7 +80,7 @@ def straight_history(x, y, yaw, v, a=0.0, dt=0.1, n=10, t_now=100.0):
 
 
 def feats(props, pred, inp, **cfg):
-    return {k: v.numpy().astype(float)
+    return {k: v.astype(float)
             for k, v in compute_features(props, pred, inp, FeatureConfig(**cfg)).items()}
 
 
@@ -97,8 +97,8 @@ def test_shapes_dtypes_and_defaults():
     assert tuple(out) == FEATURE_NAMES
     for name, (L, D) in cfg.shapes().items():
         assert out[name].shape == (3, L, D), name
-        assert out[name].dtype == torch.float32
-        assert torch.isfinite(out[name]).all(), name
+        assert out[name].dtype == np.float32
+        assert np.isfinite(out[name]).all(), name
     assert cfg.shapes() == {"ttc": (6, 1), "acc_info": (6, 5), "max_jerk": (1, 22),
                             "max_lat_accel": (1, 27), "past_coupling": (16, 5),
                             "speed_limit": (6, 2)}

@@ -4,10 +4,10 @@ import pytest
 import torch
 
 from driveirl.api import Agents, EgoState, MapContext, PlannerInput, Route
-from driveirl.planning.features import FEATURE_NAMES, FeatureConfig, collate_features, compute_features
-from driveirl.planning.model import (ARCHS, ModelConfig, ScoringNetwork, count_parameters,
-                            default_checkpoint_path, load_checkpoint, save_checkpoint,
-                            untrained_model)
+from driveirl.planning.features import FEATURE_NAMES, FeatureConfig, compute_features
+from driveirl.planning.checkpoint import ARCHS, ModelConfig, default_checkpoint_path
+from driveirl.planning.model import (ScoringNetwork, collate_features, count_parameters, load_checkpoint,
+                                     save_checkpoint, untrained_model)
 from driveirl.planning.proposals import PredictedAgents, ProposalSet
 
 PAPER_PARAMS = 88_700

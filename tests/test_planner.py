@@ -92,7 +92,7 @@ def test_no_route_gives_emergency_stop():
 
 
 def test_untrained_default_model_warns_and_is_deterministic():
-    from driveirl.planning.model import default_checkpoint_path
+    from driveirl.planning.checkpoint import default_checkpoint_path
 
     inp, m, r = scene([(80.0, 0.0, 8.0), (30.0, 3.5, 10.0)], ego_y=0.5)
     if default_checkpoint_path() is None:

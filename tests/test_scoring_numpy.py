@@ -7,8 +7,8 @@ import pytest
 import torch
 
 from driveirl.planning.features import FEATURE_NAMES, FeatureConfig
-from driveirl.planning.model import (ModelConfig, default_checkpoint_path, load_checkpoint,
-                                     save_checkpoint, untrained_model)
+from driveirl.planning.checkpoint import ModelConfig, default_checkpoint_path
+from driveirl.planning.model import load_checkpoint, save_checkpoint, untrained_model
 from driveirl.planning.planner import DriveIRLPlanner
 from driveirl.planning.scoring import NumpyScorer, supports
 
@@ -51,7 +51,7 @@ def torch_scores(model, feats) -> np.ndarray:
 
 
 def assert_matches(model, feats):
-    got = NumpyScorer(model)(feats)
+    got = NumpyScorer.from_model(model)(feats)
     want = torch_scores(model, feats)
     assert got.dtype == np.float64 and got.shape == want.shape
     assert np.abs(got - want).max(initial=0.0) < TOL
@@ -61,7 +61,7 @@ def assert_matches(model, feats):
 @pytest.mark.parametrize("P", [0, 1, 7, 150])
 def test_shipped_checkpoint(P):
     model, _ = load_checkpoint(default_checkpoint_path())
-    assert supports(model)
+    assert supports(model.cfg)
     assert_matches(model, random_features(model.feature_cfg, P, seed=P))
 
 
@@ -86,7 +86,7 @@ def test_float64_is_the_same_function(mcfg):
     differences are rounding, not algebra)."""
     model = trained_looking(mcfg, FeatureConfig())
     feats = random_features(model.feature_cfg, 25, seed=6)
-    got = NumpyScorer(model, np.float64)(feats)
+    got = NumpyScorer.from_model(model, np.float64)(feats)
     with torch.no_grad():
         want = copy.deepcopy(model).double()({n: x.double() for n, x in feats.items()}).numpy()
     assert np.abs(got - want).max() < 1e-11
@@ -101,10 +101,10 @@ def test_rows_sharing_their_first_steps_and_identical_rows():
     assert_matches(model, feats)
     same = {n: x[:1].repeat(6, 1, 1) for n, x in feats.items()}
     assert_matches(model, same)
-    assert np.unique(NumpyScorer(model)(same)).size == 1
+    assert np.unique(NumpyScorer.from_model(model)(same)).size == 1
     same["past_coupling"][3, 2] += 1.0
     assert_matches(model, same)
-    r = NumpyScorer(model)(same)
+    r = NumpyScorer.from_model(model)(same)
     assert r[3] != r[0] and np.unique(np.delete(r, 3)).size == 1
 
 
@@ -112,9 +112,9 @@ def test_rows_sharing_their_first_steps_and_identical_rows():
 def test_fc_ablations_fall_back_to_torch(tmp_path, arch):
     model = trained_looking(ModelConfig(), FeatureConfig())
     fc = untrained_model(cfg=ModelConfig(arch=arch))
-    assert supports(model) and not supports(fc)
+    assert supports(model.cfg) and not supports(fc.cfg)
     with pytest.raises(ValueError, match=arch):
-        NumpyScorer(fc)
+        NumpyScorer.from_model(fc)
     path = save_checkpoint(tmp_path / f"{arch}.pt", fc, trained=True)
     planner = DriveIRLPlanner(checkpoint=path)
     assert planner._numpy_scorer is None

@@ -267,7 +267,7 @@ def evaluate_cf(exp: Experiment, name: str, options: dict, root: Path = RESULTS)
 # ---- one experiment ---------------------------------------------------------------------------
 def row_checkpoint(row: Row) -> Path:
     """The checkpoint of a ``checkpoint:`` row ("default": the shipped one)."""
-    from driveirl.planning.model import default_checkpoint_path
+    from driveirl.planning.checkpoint import default_checkpoint_path
 
     return default_checkpoint_path() if row.checkpoint == "default" else Path(row.checkpoint)
 

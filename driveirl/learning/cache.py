@@ -259,7 +259,7 @@ def _rollout_spec(ro: dict) -> dict:
     a ``driveirl`` planner without a checkpoint option rolls out the shipped model."""
     spec = {"planner": ro["planner"], "options": dict(ro.get("options") or {})}
     if spec["planner"] == "driveirl":
-        from driveirl.planning.model import default_checkpoint_path
+        from driveirl.planning.checkpoint import default_checkpoint_path
 
         ck = spec["options"].get("checkpoint") or default_checkpoint_path()
         if ck is None or not Path(ck).is_file():

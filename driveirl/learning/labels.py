@@ -108,6 +108,6 @@ def window_sample(demo, pcfg, fcfg, pred_cfg, safety_cfg, ego=None, inp=None, la
         acc = float(sub.accel[-1])
         cand = np.concatenate([cand, [[0.0, 0.0]]])
     feats = compute_features(sub, predicted, inp, fcfg)
-    return {"skip": None, "feats": {k: v.numpy().astype(np.float16) for k, v in feats.items()},
+    return {"skip": None, "feats": {k: v.astype(np.float16) for k, v in feats.items()},
             "gt": gt_sub, "n": props.n, "n_safe": int(sub.n), "l2": l2, "l2_yaw": l2y,
             "l2_all": dmin_all, "accel": acc, "end": end, "cand_l2": cand.astype(np.float16)}

@@ -137,7 +137,8 @@ def _table(rows: list[dict]) -> str:
 
 
 def train(cfg: TrainConfig, log=print) -> dict:
-    from driveirl.planning.model import ModelConfig, ScoringNetwork, count_parameters, save_checkpoint
+    from driveirl.planning.checkpoint import ModelConfig
+    from driveirl.planning.model import ScoringNetwork, count_parameters, save_checkpoint
     from driveirl.learning.data.demos import TAGS
 
     timings = {}

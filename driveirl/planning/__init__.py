@@ -16,8 +16,9 @@ In pipeline order:
 7. ``ttc_check``  the projected time-to-collision check;
 8. ``features``   TTC, ACCInfo, MaxJerk, MaxLateralAccel, PastCoupling, SpeedLimit per proposal
    (``ttc_feature`` the TTC's box tests, ``timegrid`` the sampling on the proposals' time grid);
-9. ``model``      the scoring network (per-feature LSTMs, self-attention) and its checkpoints;
-   ``scoring``    its numpy inference in the planner (no per-op dispatch; torch trains);
+9. ``model``      the scoring network (per-feature LSTMs, self-attention) in torch, for training;
+   ``checkpoint`` its file: architecture switches, read as numpy without torch;
+   ``scoring``    its numpy inference in the planner (no per-op dispatch, no torch import);
 10. ``planner``   ``DriveIRLPlanner``: the stages above, route keeping, the choice, the fallback.
 
 ``alloc`` tunes glibc's allocator for the hot path. Imports: the top of ``driveirl`` (``api``,

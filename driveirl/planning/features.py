@@ -83,7 +83,6 @@ import math
 from dataclasses import asdict, dataclass, replace
 
 import numpy as np
-import torch
 
 from driveirl.planning.ahead import track_ahead
 from driveirl.api import PlannerInput
@@ -213,17 +212,14 @@ def _past_states(inp: PlannerInput, times: np.ndarray) -> np.ndarray:
 # ----------------------------------------------------------------------------- main entry
 
 
-def _to_tensor(x: np.ndarray) -> torch.Tensor:
-    return torch.from_numpy(np.ascontiguousarray(x, dtype=np.float32))
-
-
 def compute_features(
     proposals: ProposalSet,
     predicted: PredictedAgents,
     inp: PlannerInput,
     cfg: FeatureConfig | None = None,
-) -> dict[str, torch.Tensor]:
-    """The enabled features of every proposal: name -> float32 tensor (P, L_i, D_i)."""
+) -> dict[str, np.ndarray]:
+    """The enabled features of every proposal: name -> float32 array (P, L_i, D_i) (numpy, so
+    the planner needs no torch; ``ScoringNetwork`` takes arrays as they are)."""
     cfg = cfg or FeatureConfig()
     en = set(cfg.enabled)
     t = np.asarray(proposals.t, float)
@@ -358,14 +354,4 @@ def compute_features(
         vlim = np.maximum(vlim, cfg.speed_limit_floor)
         feats["speed_limit"] = np.stack([(s_v - vlim) / vlim, (s_v > vlim).astype(float)], -1)
 
-    return {n: _to_tensor(feats[n]) for n in cfg.enabled}
-
-
-def collate_features(batch: list[dict[str, torch.Tensor]]):
-    """Concatenate per-scene feature dicts along proposals: (sum P, L, D) per feature and the
-    scene index (sum P,) int64 of every row (for the per-scene softmax of the trainer)."""
-    keys = list(batch[0].keys())
-    out = {k: torch.cat([b[k] for b in batch], dim=0) for k in keys}
-    index = torch.cat([torch.full((b[keys[0]].shape[0],), i, dtype=torch.long)
-                       for i, b in enumerate(batch)])
-    return out, index
+    return {n: np.ascontiguousarray(feats[n], dtype=np.float32) for n in cfg.enabled}

@@ -54,7 +54,6 @@ statistics in training mode, so in eval mode the scores do not depend on the bat
 """
 from __future__ import annotations
 
-from dataclasses import asdict, dataclass
 from pathlib import Path
 
 import numpy as np
@@ -62,45 +61,15 @@ import torch
 from torch import nn
 
 from driveirl.api import PlannerConfigError
+from driveirl.planning.checkpoint import BN_EPS, CHECKPOINT_FORMAT, ModelConfig, read_checkpoint
 from driveirl.planning.features import FeatureConfig
-
-ARCHS = ("base", "monofeature_fc", "siloed_fc")
-CHECKPOINT_FORMAT = 1
-
-
-@dataclass(frozen=True)
-class ModelConfig:
-    """Architecture switches; the features themselves come from ``FeatureConfig``."""
-
-    arch: str = "base"  # "base" | "monofeature_fc" | "siloed_fc"
-    input_norm: bool = True  # per-feature BatchNorm1d on the inputs
-    attention_mask: bool = True  # zero-masking of the queries (position encoding)
-    lstm_hidden: int = 20
-    embed_dim: int = 120
-    num_heads: int = 2
-    residual: bool = True  # z_i = e_i + attention_i
-    mono_hidden: tuple[int, ...] = (256, 112)
-    silo_hidden: int = 64
-
-    def __post_init__(self):
-        if self.arch not in ARCHS:
-            raise ValueError(f"arch must be one of {ARCHS}, got {self.arch!r}")
-        object.__setattr__(self, "mono_hidden", tuple(int(h) for h in self.mono_hidden))
-
-    def to_dict(self) -> dict:
-        return {k: (list(v) if isinstance(v, tuple) else v) for k, v in asdict(self).items()}
-
-    @staticmethod
-    def from_dict(d: dict) -> "ModelConfig":
-        return ModelConfig(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in d.items()})
-
 
 class _SeqNorm(nn.Module):
     """BatchNorm1d over the D channels of a (B, L, D) sequence (identity when disabled)."""
 
     def __init__(self, d: int, enabled: bool):
         super().__init__()
-        self.bn = nn.BatchNorm1d(d) if enabled else None
+        self.bn = nn.BatchNorm1d(d, eps=BN_EPS) if enabled else None
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         if self.bn is None:
@@ -153,8 +122,8 @@ class ScoringNetwork(nn.Module):
         if c.arch != "monofeature_fc":
             self.w = nn.Parameter(torch.ones(F))
 
-    def forward(self, features: dict[str, torch.Tensor]) -> torch.Tensor:
-        xs = [self.norm[n](features[n]) for n in self.names]
+    def forward(self, features: dict) -> torch.Tensor:
+        xs = [self.norm[n](torch.as_tensor(features[n])) for n in self.names]
         arch = self.cfg.arch
         if arch == "monofeature_fc":
             return self.mono(torch.cat([x.flatten(1) for x in xs], dim=1)).squeeze(-1)
@@ -249,6 +218,13 @@ class ScoringNetwork(nn.Module):
             self.train(was)
 
 
+def set_torch_threads(n: int | None) -> None:
+    """Process-wide torch intra-op threads (None or 0: leave them): the network is tiny, and
+    intra-op threads on a busy machine made plan calls 50x slower."""
+    if n:
+        torch.set_num_threads(int(n))
+
+
 def count_parameters(model: nn.Module) -> int:
     """Trainable parameters."""
     return int(sum(p.numel() for p in model.parameters() if p.requires_grad))
@@ -313,26 +289,25 @@ def load_checkpoint(path) -> tuple[ScoringNetwork, dict]:
     """The model (eval mode) and meta; meta also gets 'trained', 'model_config' and
     'feature_config' (as ModelConfig / FeatureConfig objects). A file that is not a readable
     checkpoint of this format (truncated, random bytes, another model) is a PlannerConfigError."""
-    if Path(path).is_dir():
-        raise PlannerConfigError(f"checkpoint {path}: is a folder, expected a .pt file")
+    ck = read_checkpoint(path)
+    model = ScoringNetwork(ck.model_config, ck.feature_config)
     try:
-        ck = torch.load(Path(path), map_location="cpu", weights_only=True)
-        cfg = ModelConfig.from_dict(ck["model_config"])
-        fcfg = FeatureConfig.from_dict(ck["feature_config"])
-        model = ScoringNetwork(cfg, fcfg)
-        model.load_state_dict(ck["state_dict"])
-    except FileNotFoundError:
-        raise
-    except Exception as err:  # torch's unpickling / zip / key / shape errors
+        model.load_state_dict({k: torch.from_numpy(v) for k, v in ck.state.items()})
+    except RuntimeError as err:  # missing / unexpected keys, other shapes
         raise PlannerConfigError(f"checkpoint {path}: not a readable DriveIRL checkpoint "
                                  f"({type(err).__name__})") from None
     model.eval()
-    meta = dict(ck.get("meta", {}))
-    meta.update(trained=bool(ck.get("trained", False)), model_config=cfg, feature_config=fcfg)
+    meta = dict(ck.meta)
+    meta.update(trained=ck.trained, model_config=ck.model_config, feature_config=ck.feature_config)
     return model, meta
 
 
-def default_checkpoint_path() -> Path | None:
-    """driveirl/checkpoints/driveirl_default.pt when it exists, else None."""
-    p = Path(__file__).resolve().parents[1] / "checkpoints" / "driveirl_default.pt"
-    return p if p.is_file() else None
+def collate_features(batch: list[dict]):
+    """Concatenate per-scene feature dicts (arrays or tensors) along proposals: (sum P, L, D)
+    tensors per feature and the scene index (sum P,) int64 of every row (for the per-scene
+    softmax of the trainer)."""
+    keys = list(batch[0].keys())
+    out = {k: torch.cat([torch.as_tensor(b[k]) for b in batch], dim=0) for k in keys}
+    index = torch.cat([torch.full((b[keys[0]].shape[0],), i, dtype=torch.long)
+                       for i, b in enumerate(batch)])
+    return out, index

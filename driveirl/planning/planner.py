@@ -38,9 +38,10 @@ from pathlib import Path
 from typing import Callable
 
 import numpy as np
-import torch
 
-from driveirl.api import Agents, MapContext, PlannerInput, PlanResult, PlanStatus, Route, Trajectory
+from driveirl.api import Agents, MapContext, PlannerConfigError, PlannerInput, PlanResult, PlanStatus, Route, Trajectory
+from driveirl.planning import scoring as _scoring
+from driveirl.planning.checkpoint import default_checkpoint_path, read_checkpoint
 from driveirl.planning.crosswalk import CrosswalkConfig, blocked_crosswalks, enters_blocked, route_crossings
 from driveirl.planning.generation import ProposalConfig, generate
 from driveirl.geometry import guess_segment_distance, project_near, project_to_polyline
@@ -121,8 +122,7 @@ class DriveIRLPlanner:
             from driveirl.planning.alloc import tune_allocator as _tune
 
             _tune()
-        if torch_threads:  # process-wide: the network is tiny, and intra-op threads on a busy
-            torch.set_num_threads(int(torch_threads))  # machine made plan calls 50x slower
+        self.torch_threads = torch_threads
         self.use_safety_filter = bool(safety_filter)
         self.proposal_cfg = as_config(ProposalConfig, proposal_cfg, "proposal_cfg")
         self.prediction_cfg = as_config(PredictionConfig, prediction_cfg, "prediction_cfg")
@@ -132,7 +132,7 @@ class DriveIRLPlanner:
         self.ttc_check_cfg = as_config(TTCCheckConfig, ttc_check_cfg, "ttc_check_cfg") if ttc_check else None
         self.agent_range_m = float(agent_range_m)  # [m] road users farther than this are ignored
         self.scorer = scorer
-        self.model = None
+        self._model = None  # the torch network, built only where numpy cannot score (``model``)
         self.checkpoint_path: Path | None = None
         self.untrained = False
         self.meta: dict = {}
@@ -140,28 +140,24 @@ class DriveIRLPlanner:
 
         self._features = _features
         self.feature_cfg = feature_cfg
-        self._numpy_scorer = None  # the model's numpy inference (scoring.py), weights as loaded
+        self._numpy_scorer = None  # the network's numpy inference (scoring.py), weights as loaded
         if scorer is None:
-            from driveirl.planning import model as _model
-            from driveirl.planning import scoring as _scoring
-
-            path = Path(checkpoint) if checkpoint is not None else _model.default_checkpoint_path()
+            path = Path(checkpoint) if checkpoint is not None else default_checkpoint_path()
             if path is not None:
-                if not Path(path).is_file():
-                    raise FileNotFoundError(f"checkpoint not found: {path}")
-                self.model, self.meta = _model.load_checkpoint(path)
-                self.checkpoint_path = Path(path)
-                self.untrained = not bool(self.meta.get("trained", False))
-            else:
-                self.model = _model.untrained_model(seed=seed, feature_cfg=feature_cfg)
+                self._load_checkpoint(path)
+            else:  # random weights: torch's initialisation, for its fixed seed
+                from driveirl.planning.model import set_torch_threads, untrained_model
+
+                set_torch_threads(torch_threads)
+                self._model = untrained_model(seed=seed, feature_cfg=feature_cfg)
                 self.untrained = True
+                self._numpy_scorer = _scoring.NumpyScorer.from_model(self._model)
             # the features must be the ones the network was built for
-            if feature_cfg is not None and feature_cfg != self.model.feature_cfg:
+            model_fcfg = self.meta.get("feature_config", self._model.feature_cfg if self._model else None)
+            if feature_cfg is not None and feature_cfg != model_fcfg:
                 warnings.warn("DriveIRLPlanner: feature_cfg differs from the checkpoint's; "
                               "using the checkpoint's", UserWarning, stacklevel=2)
-            self.feature_cfg = self.model.feature_cfg
-            self.model.eval()
-            self._numpy_scorer = _scoring.NumpyScorer(self.model) if _scoring.supports(self.model) else None
+            self.feature_cfg = model_fcfg
             if torch_threads and self._numpy_scorer is not None:
                 _scoring.limit_blas_threads(int(torch_threads))
             if self.untrained:
@@ -177,6 +173,33 @@ class DriveIRLPlanner:
         self._lane_cache = LanePathCache()
         self._s_hint: float | None = None
         self._crossings = None  # (route, crosswalks, route_crossings of them): per route
+
+    def _load_checkpoint(self, path: Path) -> None:
+        """Read the checkpoint without torch; base networks score in numpy, others in torch."""
+        if not path.is_file():
+            raise FileNotFoundError(f"checkpoint not found: {path}")
+        ck = read_checkpoint(path)
+        self.checkpoint_path, self.untrained = path, not ck.trained
+        self.meta = {**ck.meta, "trained": ck.trained, "model_config": ck.model_config,
+                     "feature_config": ck.feature_config}
+        if not _scoring.supports(ck.model_config):
+            self.model  # noqa: B018 - loads the torch network now, so a bad file fails here
+            return
+        try:
+            self._numpy_scorer = _scoring.NumpyScorer(ck.model_config, ck.feature_config, ck.state)
+        except ValueError as err:  # a parameter missing or of another shape
+            raise PlannerConfigError(f"checkpoint {path}: not a readable DriveIRL checkpoint ({err})") from None
+
+    @property
+    def model(self):
+        """The torch ``ScoringNetwork`` of the checkpoint, loaded on first use (the planner
+        scores base networks in numpy and never needs it; training and the FC ablations do)."""
+        if self._model is None and self.checkpoint_path is not None:
+            from driveirl.planning.model import load_checkpoint, set_torch_threads
+
+            set_torch_threads(self.torch_threads)
+            self._model, _ = load_checkpoint(self.checkpoint_path)
+        return self._model
 
     # -------------------------------------------------------------------------- protocol
     def reset(self, map: MapContext, route: Route) -> None:
@@ -319,13 +342,12 @@ class DriveIRLPlanner:
     def _score(self, feats: dict, proposals: ProposalSet) -> np.ndarray:
         if self.scorer is not None:
             out = self.scorer(feats, proposals)
-            if isinstance(out, torch.Tensor):
+            if hasattr(out, "detach"):  # a torch tensor
                 out = out.detach().double().numpy()
             return np.asarray(out, float).reshape(-1)
         if self._numpy_scorer is not None:
             return self._numpy_scorer(feats)
-        with torch.inference_mode():  # architectures scoring.py does not run
-            return np.asarray(self.model(feats).double().numpy(), float).reshape(-1)
+        return self.model.score(feats)  # architectures scoring.py does not run: torch
 
     def _track_route(self, route: Route, ego) -> float:
         """The ego's arc position on the route, searched near the previous one."""

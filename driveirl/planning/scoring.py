@@ -1,8 +1,8 @@
 """Numpy inference of the base ``ScoringNetwork`` in eval mode (the planner's scorer).
 
 The same function as ``ScoringNetwork.forward`` in eval mode, without torch's per-op dispatch
-(about 1.7 ms per plan call even for one proposal). ``NumpyScorer(model)`` rearranges a
-snapshot of the weights once (rebuild it after changing them):
+(about 1.7 ms per plan call even for one proposal). ``NumpyScorer`` rearranges the weights
+once:
 
 * BatchNorm (eval: an affine map per input channel) is x - mean, the rest folded into the
   LSTM input weights; the biases are folded into the recurrent and feed-forward weights (the
@@ -24,10 +24,11 @@ snapshot of the weights once (rebuild it after changing them):
 
 Supported: arch "base" with any ``FeatureConfig`` (disabled features, other lengths),
 ``input_norm``, ``attention_mask`` and ``residual`` on or off, other widths and head counts.
-``supports(model)`` is False for the "monofeature_fc" and "siloed_fc" ablations: the planner
+``supports(cfg)`` is False for the "monofeature_fc" and "siloed_fc" ablations: the planner
 scores those with torch. float32 like torch: differences to torch up to 9e-6 on the golden
 planner inputs (scores of magnitude ~10; torch's own float32 error is about as large); in
-float64 (``dtype``) it gives the float64 torch model's scores to ~1e-14.
+float64 (``dtype``) it gives the float64 torch model's scores to ~1e-14. No torch import: the
+planner builds it from ``checkpoint.read_checkpoint``'s arrays.
 
 The planner calls ``limit_blas_threads`` (its ``torch_threads``): numpy's BLAS would otherwise
 spread the larger matmuls over every core.
@@ -35,10 +36,10 @@ spread the larger matmuls over every core.
 from __future__ import annotations
 
 import numpy as np
-import torch
 from threadpoolctl import threadpool_limits
 
-from driveirl.planning.model import ScoringNetwork
+from driveirl.planning.checkpoint import BN_EPS, ModelConfig
+from driveirl.planning.features import FeatureConfig
 
 
 def limit_blas_threads(n: int) -> None:
@@ -48,36 +49,49 @@ def limit_blas_threads(n: int) -> None:
     threadpool_limits(limits=int(n), user_api="blas")
 
 
-def supports(model: ScoringNetwork) -> bool:
-    """Whether ``NumpyScorer`` can run this model's architecture."""
-    return model.cfg.arch == "base"
+def supports(cfg: ModelConfig) -> bool:
+    """Whether ``NumpyScorer`` can run this architecture."""
+    return cfg.arch == "base"
 
 
-def _np(t: torch.Tensor) -> np.ndarray:
-    return t.detach().cpu().double().numpy()
+class _Params:
+    """A state dict's float64 arrays, each checked against the shape the architecture needs
+    (a checkpoint of another shape fails here with the parameter's name, as torch's
+    ``load_state_dict`` would)."""
+
+    def __init__(self, state: dict):
+        self.state = state
+
+    def __call__(self, key: str, *shape: int) -> np.ndarray:
+        if key not in self.state:
+            raise ValueError(f"parameter {key!r} is missing")
+        x = np.asarray(self.state[key], np.float64)
+        if x.shape != shape:
+            raise ValueError(f"parameter {key!r}: shape {x.shape}, expected {shape}")
+        return x
 
 
-def _norm_affine(model: ScoringNetwork, name: str) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def _norm_affine(p: _Params, cfg: ModelConfig, name: str, d: int):
     """Eval-mode input normalisation of one feature as (x - mean) * scale + shift, each (D,)."""
-    bn = model.norm[name].bn
-    d = model.shapes[name][1]
-    if bn is None:
+    if not cfg.input_norm:
         return np.zeros(d), np.ones(d), np.zeros(d)
-    return _np(bn.running_mean), _np(bn.weight) / np.sqrt(_np(bn.running_var) + bn.eps), _np(bn.bias)
+    key = f"norm.{name}.bn."
+    scale = p(key + "weight", d) / np.sqrt(p(key + "running_var", d) + BN_EPS)
+    return p(key + "running_mean", d), scale, p(key + "bias", d)
 
 
-def _lstm_weights(lstm: torch.nn.LSTM, scale: np.ndarray, shift: np.ndarray):
+def _lstm_weights(p: _Params, name: str, H: int, d: int, scale: np.ndarray, shift: np.ndarray):
     """One LSTM in the form ``NumpyScorer._step`` runs, on x - mean with the rest of the
     normalisation folded in: W_ih (4H, D) and (W_hh | b) (4H, H + 1), for the state (h, 1);
     gate rows (i, f, o, g) times (-1, -1, -1, -2), so that 1 / (1 + exp(row)) is sigmoid(z) for
     i, f, o and sigmoid(2 z) = (1 + tanh(z)) / 2 for g. (Folding the mean in too would cancel
     badly in float32 where the variance is ~0: scale ~ 1 / sqrt(eps).)"""
-    H = lstm.hidden_size
+    key = f"lstm.{name}."
     order = np.r_[0:2 * H, 3 * H:4 * H, 2 * H:3 * H]  # torch's (i, f, g, o) -> (i, f, o, g)
     k = np.r_[np.full(3 * H, -1.0), np.full(H, -2.0)][:, None]
-    w_ih = _np(lstm.weight_ih_l0)[order]
-    b = (_np(lstm.bias_ih_l0) + _np(lstm.bias_hh_l0))[order] + w_ih @ shift
-    return k * w_ih * scale, k * np.c_[_np(lstm.weight_hh_l0)[order], b]
+    w_ih = p(key + "weight_ih_l0", 4 * H, d)[order]
+    b = (p(key + "bias_ih_l0", 4 * H) + p(key + "bias_hh_l0", 4 * H))[order] + w_ih @ shift
+    return k * w_ih * scale, k * np.c_[p(key + "weight_hh_l0", 4 * H, H)[order], b]
 
 
 def _common_steps(xt: np.ndarray) -> int:
@@ -86,64 +100,76 @@ def _common_steps(xt: np.ndarray) -> int:
     return int(np.argmax(np.append(differs, True)))
 
 
-def _attention_weights(model: ScoringNetwork, names: tuple[str, ...]):
+def _attention_weights(p: _Params, c: ModelConfig, model_names: tuple[str, ...], names: tuple[str, ...]):
     """Weight products of the reassociated attention + heads (model.py), features in ``names``
     order: query channels (F, S), A (F, S, H*E), G (E, F*H + H [+ F]): the value side g, the
     query bias side a, then the heads' weights when residual; const (F,)."""
-    c, F = model.cfg, len(names)
+    F = len(names)
     E, H = c.embed_dim, c.num_heads
     d = E // H
-    pos = [model.names.index(n) for n in names]  # each feature's query slot
+    pos = [model_names.index(n) for n in names]  # each feature's query slot
     slot = E // F
     chans = np.array([np.arange(i * slot, (i + 1) * slot) if c.attention_mask else np.arange(E)
                       for i in pos])  # (F, S)
-    W, b = _np(model.attn.in_proj_weight), _np(model.attn.in_proj_bias)
+    W, b = p("attn.in_proj_weight", 3 * E, E), p("attn.in_proj_bias", 3 * E)
     Wq, Wk, Wv = (W[k * E:(k + 1) * E].reshape(H, d, E) for k in range(3))
     bq, bv = b[:E].reshape(H, d), b[2 * E:].reshape(H, d)
     scale = 1.0 / np.sqrt(d)
     # A[i, s, h, e] = (Wk^h^T Wq^h)[e, chans_i[s]] / sqrt(d); a[h] = Wk^h^T bq^h / sqrt(d)
     A = np.einsum("hde,hdfs->fshe", Wk, Wq[:, :, chans]) * scale
     a = np.einsum("hde,hd->he", Wk, bq) * scale
-    hw = np.stack([_np(model.head[n].weight[0]) for n in names])  # (F, E)
-    hb = np.array([_np(model.head[n].bias)[0] for n in names])
-    u = hw @ _np(model.attn.out_proj.weight)  # (F, E): W_o^T h_i
+    hw = np.stack([p(f"head.{n}.weight", 1, E)[0] for n in names])  # (F, E)
+    hb = np.array([p(f"head.{n}.bias", 1)[0] for n in names])
+    u = hw @ p("attn.out_proj.weight", E, E)  # (F, E): W_o^T h_i
     g = np.einsum("fhd,hde->fhe", u.reshape(F, H, d), Wv).reshape(F * H, E)
-    const = hw @ _np(model.attn.out_proj.bias) + hb + (u.reshape(F, H, d) * bv).sum((1, 2))
+    const = hw @ p("attn.out_proj.bias", E) + hb + (u.reshape(F, H, d) * bv).sum((1, 2))
     G = np.concatenate([g, a, hw] if c.residual else [g, a])
     return chans, A.reshape(F, -1, H * E), G.T, const
 
 
-def _ff_weights(model: ScoringNetwork, names: tuple[str, ...], chans: np.ndarray) -> np.ndarray:
+def _ff_weights(p: _Params, c: ModelConfig, names: tuple[str, ...], chans: np.ndarray) -> np.ndarray:
     """The feed-forward layers on (h, 1), each with its query channels again: (F, H + 1, E + S)."""
-    w = np.stack([np.r_[_np(ff[0].weight).T, _np(ff[0].bias)[None]]
-                  for ff in (model.ff_in[n] for n in names)])
+    H, E = c.lstm_hidden, c.embed_dim
+    w = np.stack([np.r_[p(f"ff_in.{n}.0.weight", E, H).T, p(f"ff_in.{n}.0.bias", E)[None]] for n in names])
     return np.concatenate([w, np.take_along_axis(w, chans[:, None], 2)], 2)
 
 
 class NumpyScorer:
     """Eval-mode rewards of a base ``ScoringNetwork``: ``scorer(features) -> (B,) float64``
-    for a dict of (B, L_i, D_i) arrays or CPU tensors (``compute_features``' output)."""
+    for a dict of (B, L_i, D_i) arrays or CPU tensors (``compute_features``' output).
 
-    def __init__(self, model: ScoringNetwork, dtype=np.float32):
-        if not supports(model):
-            raise ValueError(f"NumpyScorer: arch {model.cfg.arch!r} is not supported")
-        length = {n: l for n, (l, _) in model.shapes.items()}
-        self.names = tuple(sorted(model.names, key=lambda n: -length[n]))  # stable: ties keep order
-        T = length[self.names[0]]
-        self.starts = np.array([T - length[n] for n in self.names])  # (F,) step each feature joins
+    Built from the architecture, the features and a state dict of numpy arrays (e.g.
+    ``checkpoint.read_checkpoint``'s: no torch needed), or from a torch model (``from_model``).
+    """
+
+    def __init__(self, cfg: ModelConfig, feature_cfg: FeatureConfig, state: dict, dtype=np.float32):
+        if not supports(cfg):
+            raise ValueError(f"NumpyScorer: arch {cfg.arch!r} is not supported")
+        shapes = feature_cfg.shapes()
+        model_names = tuple(shapes)
+        self.names = tuple(sorted(model_names, key=lambda n: -shapes[n][0]))  # stable: ties keep order
+        T = shapes[self.names[0]][0]
+        self.starts = np.array([T - shapes[n][0] for n in self.names])  # (F,) step each feature joins
         self.active = np.searchsorted(self.starts, np.arange(T), side="right")  # (T,) features live
-        norm = [_norm_affine(model, n) for n in self.names]
-        lstm = [_lstm_weights(model.lstm[n], scale, shift) for n, (_, scale, shift) in zip(self.names, norm)]
-        chans, A, G, const = _attention_weights(model, self.names)
+        p = _Params(state)
+        norm = [_norm_affine(p, cfg, n, shapes[n][1]) for n in self.names]
+        lstm = [_lstm_weights(p, n, cfg.lstm_hidden, shapes[n][1], scale, shift)
+                for n, (_, scale, shift) in zip(self.names, norm)]
+        chans, A, G, const = _attention_weights(p, cfg, model_names, self.names)
         self.dtype = dtype
         self.mean = [self._cast(mean[:, None, None]) for mean, _, _ in norm]  # (D, 1, 1)
         self.w_ih = [self._cast(w) for w, _ in lstm]  # (4H, D)
         self.w_hb = self._cast(np.stack([w for _, w in lstm]))  # (F, 4H, H + 1)
-        self.w_ff = self._cast(_ff_weights(model, self.names, chans))
+        self.w_ff = self._cast(_ff_weights(p, cfg, self.names, chans))
         self.A, self.G, self.const = self._cast(A), self._cast(G), self._cast(const)
-        self.w = self._cast(_np(model.w)[[model.names.index(n) for n in self.names]])
-        c = model.cfg
-        self.embed_dim, self.heads, self.residual = c.embed_dim, c.num_heads, c.residual
+        self.w = self._cast(p("w", len(model_names))[[model_names.index(n) for n in self.names]])
+        self.embed_dim, self.heads, self.residual = cfg.embed_dim, cfg.num_heads, cfg.residual
+
+    @classmethod
+    def from_model(cls, model, dtype=np.float32) -> "NumpyScorer":
+        """A snapshot of a torch ``ScoringNetwork``'s weights (rebuild it after changing them)."""
+        state = {k: v.detach().cpu().double().numpy() for k, v in model.state_dict().items()}
+        return cls(model.cfg, model.feature_cfg, state, dtype)
 
     def _cast(self, x: np.ndarray) -> np.ndarray:
         return np.ascontiguousarray(x, dtype=self.dtype)
