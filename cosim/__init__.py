@@ -16,3 +16,6 @@ metrics and the reports. The only package that imports SUMO (libsumo, traci, sum
 
 Imports: anything in ``driveirl`` (through its ``api``, ``registry`` and the run log).
 """
+import time as _time
+
+IMPORTED_AT = _time.perf_counter()  # [s] perf_counter when the harness was first imported (run start-up)

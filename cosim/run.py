@@ -64,7 +64,9 @@ def run_scenario(sc: Scenario, planner: str, options: dict, out_dir: Path, gui: 
     """Run, score against the expert, write the run folder; returns the metrics dict. The
     planner is made first, so a bad one fails before any file or simulation. ``progress``: see
     :func:`cosim.closed_loop.runner.simulate` (:class:`ProgressLine` prints it)."""
+    clock = _Phases()
     built = make_planner(planner, options) if planner != EXPERT else None
+    clock.mark("ready")  # imports done and the planner built
     out_dir.mkdir(parents=True, exist_ok=True)
     marker = out_dir / INCOMPLETE
     marker.write_text("cosim run has not finished this folder (still running, interrupted or failed)\n")
@@ -73,8 +75,10 @@ def run_scenario(sc: Scenario, planner: str, options: dict, out_dir: Path, gui: 
         expert_log = expert_reference(sc, expert_cache)
         if sc.outputs.log:
             expert_log.save(out_dir / "expert_log.npz")
+    clock.mark("expert")
     out: RunOutput = simulate(sc, planner, options, run_dir=out_dir, gui=gui, reference=expert_log, built=built,
                               progress=progress)
+    clock.mark("simulate")
     # the expert is its own reference: L2 0 and progress ratio 1, as in the paper's Table 3
     metrics = compute_metrics(out.log, out.log if planner == EXPERT else expert_log, expert_run=planner == EXPERT)
     record = {
@@ -86,20 +90,40 @@ def run_scenario(sc: Scenario, planner: str, options: dict, out_dir: Path, gui: 
         "resolved_scenario": sc.model_dump(mode="json"), "versions": versions(),
     }
     (out_dir / "metrics.json").write_text(json.dumps(record, indent=2, sort_keys=False) + "\n")
+    clock.mark("metrics")
+    if sc.outputs.log:
+        out.log.save(out_dir / "log.npz")
+    clock.mark("log")
+    if sc.outputs.report:
+        from cosim.reports.run_report import write_report  # matplotlib: only when a report is written
+
+        write_report(out_dir, record, out.log, expert_log, replay=sc.outputs.replay)
+    clock.mark("report")
     ms = np.asarray(out.plan_ms) if out.plan_ms else np.array([np.nan])
     (out_dir / "timing.json").write_text(json.dumps({
         "wall_s": round(out.wall_s, 3), "plan_calls": len(out.plan_ms),
         "plan_p50_ms": float(np.nanpercentile(ms, 50)), "plan_p99_ms": float(np.nanpercentile(ms, 99)),
         "plan_max_ms": float(np.nanmax(ms)), "sim_s": round(out.log.n_steps * sc.step_s, 3),
+        "phases_s": clock.phases,
     }, indent=2) + "\n")
-    if sc.outputs.log:
-        out.log.save(out_dir / "log.npz")
-    if sc.outputs.report:
-        from cosim.reports.run_report import write_report  # matplotlib: only when a report is written
-
-        write_report(out_dir, record, out.log, expert_log, replay=sc.outputs.replay)
     marker.unlink()
     return record
+
+
+class _Phases:
+    """Wall seconds of a run's phases; "ready" counts from the ``cosim`` package's import (the
+    process's start, less the interpreter's own ~30 ms), so it is the start-up a user waits."""
+
+    def __init__(self):
+        import cosim
+
+        self.last = cosim.IMPORTED_AT
+        self.phases: dict[str, float] = {}
+
+    def mark(self, name: str) -> None:
+        now = time.perf_counter()
+        self.phases[name] = round(now - self.last, 3)
+        self.last = now
 
 
 class ProgressLine:

@@ -13,8 +13,6 @@ import html
 import io
 import math
 
-from matplotlib.backends.backend_agg import FigureCanvasAgg
-from matplotlib.figure import Figure
 
 CSS = ("body{font-family:sans-serif;max-width:1200px;margin:2em auto;color:#222}"
        "table{border-collapse:collapse;margin:0.5em 0;font-size:0.9em}"
@@ -35,8 +33,11 @@ def fmt(v) -> str:
     return str(v)
 
 
-def png(fig: Figure, dpi: int = 100) -> bytes:
-    """A matplotlib Figure as PNG bytes (Agg canvas, no pyplot state)."""
+def png(fig, dpi: int = 100) -> bytes:
+    """A matplotlib Figure as PNG bytes (Agg canvas, no pyplot state; matplotlib is imported
+    only by what draws, so a run's start-up does not pay for it)."""
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+
     FigureCanvasAgg(fig)
     buf = io.BytesIO()
     fig.savefig(buf, format="png", dpi=dpi)
