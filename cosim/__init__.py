@@ -1,8 +1,9 @@
 """The co-simulation harness: SUMO traffic around a planner-driven ego, the safety driver, the
 metrics and the reports. The only package that imports SUMO (libsumo, traci, sumolib).
 
-- ``cli``, ``run``, ``suite``, ``record``, ``calibration``: the ``cosim`` commands (one run, a
-  stress suite, recording demonstrations, fitting the expert's car-following parameters);
+- ``cli``, ``run``, ``suite``, ``record``, ``calibration``, ``export``: the ``cosim`` commands
+  (one run, a stress suite, recording demonstrations, fitting the expert's car-following
+  parameters, a run log as CSV / Parquet tables);
 - ``scenarios``: the scenario / suite / record file schema, randomized variants, scripted events;
 - ``closed_loop``: one closed-loop run step by step: the runner, the ego's vehicle model and
   tracker, the takeover monitor, drivable-area checks;

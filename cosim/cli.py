@@ -3,11 +3,13 @@
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 import tempfile
 from pathlib import Path
 
-from driveirl.argtypes import OneLineParser, int_at_least
+from driveirl.argtypes import OneLineParser, int_at_least, json_object
+from driveirl.registry import BUILTIN
 
 
 class UsageError(Exception):
@@ -31,6 +33,14 @@ def check_writable_dir(path: Path, what: str) -> None:
         raise UsageError(f"{what} {path}: cannot write into {probe} ({err.strerror})") from None
 
 
+def check_display() -> None:
+    """sumo-gui needs a display: on Linux without DISPLAY or WAYLAND_DISPLAY, fail now instead
+    of sumo-gui's socket retries (16 s of warnings, then exit 1)."""
+    if sys.platform.startswith("linux") and not (os.environ.get("DISPLAY") or os.environ.get("WAYLAND_DISPLAY")):
+        raise UsageError("--gui: no display (DISPLAY and WAYLAND_DISPLAY are unset); on a headless machine "
+                         "run it under xvfb-run -a")
+
+
 def _cmd_run(args) -> int:
     from cosim.run import ProgressLine, default_out_dir, run_scenario, summary_table
     from cosim.scenarios.schema import load_scenario
@@ -42,9 +52,12 @@ def _cmd_run(args) -> int:
         overrides["duration_s"] = args.duration
     if args.no_replay:
         overrides["outputs"] = {"replay": False}
+    if args.gui:
+        check_display()
     sc = load_scenario(args.scenario, overrides, variant=args.variant)
     planner = args.planner or sc.planner.name
     options = dict(sc.planner.options) if planner == sc.planner.name else {}
+    options.update(args.planner_options or {})
     if args.no_safety_filter:
         if planner != "driveirl":
             raise UsageError("--no-safety-filter applies to --planner driveirl only")
@@ -81,6 +94,23 @@ def _cmd_report(args) -> int:
     return 0
 
 
+def _cmd_export(args) -> int:
+    from cosim.export import ExportError, parquet_module, read_log, write_tables
+
+    run_dir = Path(args.run_dir)
+    out = Path(args.out) if args.out else run_dir / "export"
+    try:
+        if args.format == "parquet":
+            parquet_module()
+        log = read_log(run_dir)
+        check_writable_dir(out, "--out" if args.out else "the export folder")
+        paths = write_tables(log, args.format, out)
+    except ExportError as err:
+        raise UsageError(str(err)) from None
+    print(f"wrote {', '.join(p.name for p in paths.values())} into {out}")
+    return 0
+
+
 def _cmd_suite(args) -> int:
     from cosim.suite import run_suite
 
@@ -109,7 +139,8 @@ def _cmd_bench_suite(args) -> int:
 
 
 def suite_table(summary: dict) -> str:
-    rows = [("planner", "runs", "errors", "km", "takeovers", "per 100 km", "collision rate", "nuPlan")]
+    """The per-planner table of the suite report (same quantities, same labels: docs/suite_report.md)."""
+    rows = [("planner", "runs", "errors", "autonomous km", "takeovers", "per 100 km", "collision rate", "nuPlan")]
     planners = summary.get("planners", {})
     for name in summary.get("ranking") or sorted(planners):  # safest first (takeover rate, then collisions)
         g = planners[name]
@@ -137,7 +168,10 @@ def build_parser() -> argparse.ArgumentParser:
     sub = p.add_subparsers(dest="command", required=True)
     r = sub.add_parser("run", help="run one scenario in closed loop and print its metrics")
     r.add_argument("scenario", help="scenario YAML file")
-    r.add_argument("--planner", help="driveirl | idm | constant_speed | expert | expert_projection | module:Class (default: the scenario's)")
+    r.add_argument("--planner", help=f"{' | '.join((*BUILTIN, 'expert'))} | module:Class (default: the scenario's)")
+    r.add_argument("--planner-options", type=json_object, metavar="JSON",
+                   help="planner options as a JSON object, e.g. '{\"safety_filter\": false}' (merged over the "
+                        "scenario's options when the planner is the scenario's)")
     r.add_argument("--variant", type=int_at_least(0), help="draw the randomizable parameters of variant N (default: their defaults)")
     r.add_argument("--seed", type=int, help="override the scenario seed")
     r.add_argument("--duration", type=float, help="override duration_s [s]")
@@ -155,6 +189,11 @@ def build_parser() -> argparse.ArgumentParser:
     rp.add_argument("run_dir", help="a folder written by cosim run")
     rp.add_argument("--no-replay", action="store_true", help="skip the animated replay")
     rp.set_defaults(func=_cmd_report)
+    ex = sub.add_parser("export", help="a run folder's per-step log as CSV or Parquet tables (ego, agents, plan, ...)")
+    ex.add_argument("run_dir", help="a folder written by cosim run (with its log.npz)")
+    ex.add_argument("--format", choices=("csv", "parquet"), default="csv", help="csv (default) or parquet (needs pyarrow)")
+    ex.add_argument("--out", help="output folder (default RUN_DIR/export)")
+    ex.set_defaults(func=_cmd_export)
     su = sub.add_parser("suite", help="run a stress suite (scenarios/suites/*.yaml) and write its takeover-rate report")
     su.add_argument("suite", help="suite YAML, e.g. scenarios/suites/smoke.yaml")
     su.add_argument("--out", help="suite folder (default results/suites/<name>)")

@@ -32,8 +32,11 @@ import math
 import multiprocessing as mp
 import os
 import signal
+import sys
+import tempfile
 import time
 from collections import deque
+from contextlib import contextmanager
 from multiprocessing.connection import wait as mp_wait
 from pathlib import Path
 from typing import Callable, Iterable, Literal
@@ -49,6 +52,7 @@ RESULTS = "results.jsonl"
 LOCK = "suite.lock"  # held (flock) by the process running the suite in this folder
 POLL_S = 0.2  # [s] scheduler poll period
 KILL_GRACE_S = 5.0  # [s] a timed-out worker gets this long to terminate before it is killed
+RELAYED_LINES = 5  # console lines (SUMO warnings) relayed per run; the rest are counted (all are in its sumo.log)
 
 
 class SuiteError(ValueError):
@@ -120,7 +124,40 @@ METRIC_KEYS_DROPPED = ("versions", "resolved_scenario", "planner_info", "events"
 
 
 def run_task(task: dict) -> dict:
-    """Run one task in this process; returns its record (errors become error records)."""
+    """Run one task in this process; returns its record (errors become error records). What
+    SUMO writes to the console meanwhile (its warnings) comes out after it, each line prefixed
+    with the run id."""
+    where = f" in {task['run_dir']}/sumo.log" if task["kind"] == "run" else ""
+    with relayed_stderr(task["run_id"], where):
+        return _run_task(task)
+
+
+@contextmanager
+def relayed_stderr(run: str, where: str = "", limit: int = RELAYED_LINES):
+    """Capture this process's stderr (file descriptor 2: libsumo writes SUMO's warnings there)
+    while the block runs, then write it to stderr with each line prefixed ``[run] ``, at most
+    ``limit`` lines and a count of the rest (``where`` says where they are). Parallel workers'
+    warnings would otherwise interleave without saying whose they are."""
+    sys.stderr.flush()
+    saved = os.dup(2)
+    with tempfile.TemporaryFile() as tmp:
+        os.dup2(tmp.fileno(), 2)
+        try:
+            yield
+        finally:
+            sys.stderr.flush()
+            os.dup2(saved, 2)
+            os.close(saved)
+            tmp.seek(0)
+            lines = [ln for ln in tmp.read().decode(errors="replace").splitlines() if ln.strip()]
+            for ln in lines[:limit]:
+                print(f"[{run}] {ln}", file=sys.stderr)
+            if len(lines) > limit:
+                print(f"[{run}] ... and {len(lines) - limit} more line(s){where}", file=sys.stderr)
+            sys.stderr.flush()
+
+
+def _run_task(task: dict) -> dict:
     os.chdir(task["cwd"])
     t0 = time.perf_counter()
     base = {k: task[k] for k in ("run_id", "family", "variant")}
@@ -420,9 +457,7 @@ def _run_locked(suite: Suite, files: list[Path], out: Path, workers: int | None,
         state["done"] += 1
         state["errors"] += rec["status"] == "error"
         if progress:
-            el = time.monotonic() - state["t0"]
-            tail = f" ERROR {rec['error']}" if rec["status"] == "error" else ""
-            print(f"[{state['done']}/{len(runs)}] {rec['run_id']} {rec['status']} ({el:.0f} s){tail}", flush=True)
+            print(progress_line(rec, state["done"], len(runs), time.monotonic() - state["t0"]), flush=True)
 
     runner = (lambda ts, cb: run_ray(ts, n, suite.run_timeout_s, cb, address)) if backend == "ray" else \
         (lambda ts, cb: run_processes(ts, n, suite.run_timeout_s, cb))
@@ -439,6 +474,13 @@ def _run_locked(suite: Suite, files: list[Path], out: Path, workers: int | None,
     _worst_reports(out, records, suite)
     write_suite_report(out, records, summary, prev)
     return summary
+
+
+def progress_line(rec: dict, done: int, total: int, elapsed_s: float) -> str:
+    """``[done/total] run_id status in <the run's wall s> (<suite's wall s so far> elapsed)``."""
+    tail = f" ERROR {rec['error']}" if rec["status"] == "error" else ""
+    return (f"[{done}/{total}] {rec['run_id']} {rec['status']} in {rec.get('wall_s', 0.0):.1f} s "
+            f"({elapsed_s:.0f} s elapsed){tail}")
 
 
 def _worst_reports(out: Path, records: list[dict], suite: Suite) -> None:

@@ -153,6 +153,9 @@ def test_bad_training_config_is_one_line_exit_2(tmp_path, capsys, text, needle):
     ("cosim", ["record", "S", "--workers", "-2"], "argument --workers: expected an integer >= 1"),
     ("cosim", ["calibrate-expert", "--budget", "0"], "argument --budget: expected an integer >= 1"),
     ("cosim", ["run"], "the following arguments are required: scenario"),
+    ("cosim", ["run", "S", "--planner-options", "{bad"], "argument --planner-options: expected a JSON object, got '{bad'"),
+    ("cosim", ["run", "S", "--planner-options", "[1]"], "argument --planner-options: expected a JSON object, got '[1]'"),
+    ("cosim", ["export", "R", "--format", "xls"], "argument --format: invalid choice: 'xls'"),
     ("driveirl", ["eval-cf", "--limit", "-1"], "argument --limit: expected an integer >= 1, got '-1'"),
     ("driveirl", ["eval-cf", "--workers", "0"], "argument --workers: expected an integer >= 1"),
     ("driveirl", ["eval-cf", "--planner-options", "[1]"], "argument --planner-options: expected a JSON object, got '[1]'"),
@@ -192,3 +195,47 @@ def test_a_long_run_prints_its_progress_a_short_one_nothing():
     quiet = io.StringIO()
     ProgressLine(every_s=1e9, stream=quiet)(12.0, 720.0, 2)
     assert quiet.getvalue() == ""
+
+
+def test_run_help_lists_every_planner_of_the_registry(capsys):
+    from driveirl.registry import BUILTIN
+
+    with pytest.raises(SystemExit) as exc:
+        main(["run", "--help"])
+    assert exc.value.code == 0
+    text = " ".join(capsys.readouterr().out.split())
+    assert all(name in text for name in (*BUILTIN, "expert", "module:Class")) and "idm_ngsim" in text
+    assert "--planner-options JSON" in text
+
+
+def test_planner_options_reach_the_planner(tmp_path, capsys):
+    """--planner-options goes to the planner factory: an unknown option is its one-line error
+    before any simulation, a known one drives the run and is recorded in metrics.json."""
+    import json
+
+    path = _write(tmp_path, BASE + "outputs: {report: false, expert_reference: false}\n")
+    assert main(["run", path, "--planner", "idm", "--planner-options", '{"nosuch": 1}', "--out", str(tmp_path / "bad")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "planner 'idm': bad options ['nosuch']" in err and "\n" not in err and not (tmp_path / "bad").exists()
+    out = tmp_path / "ok"
+    assert main(["run", path, "--planner", "idm", "--planner-options", '{"target_speed_mps": 4.0}', "--out", str(out)]) == 0
+    assert json.loads((out / "metrics.json").read_text())["planner_options"] == {"target_speed_mps": 4.0}
+
+
+def test_gui_without_a_display_fails_at_once(tmp_path, capsys, monkeypatch):
+    """No DISPLAY / WAYLAND_DISPLAY on Linux: one line, exit 2, before SUMO or any file."""
+    import time
+
+    monkeypatch.setattr(sys, "platform", "linux")
+    monkeypatch.delenv("DISPLAY", raising=False)
+    monkeypatch.delenv("WAYLAND_DISPLAY", raising=False)
+    path, out = _write(tmp_path, BASE), tmp_path / "o"
+    t0 = time.monotonic()
+    assert main(["run", path, "--gui", "--planner", "idm", "--out", str(out)]) == 2
+    err = capsys.readouterr().err.strip()
+    assert "--gui: no display (DISPLAY and WAYLAND_DISPLAY are unset)" in err and "xvfb-run -a" in err
+    assert "\n" not in err and not out.exists() and time.monotonic() - t0 < 2.0
+    from cosim.cli import check_display
+
+    monkeypatch.setenv("WAYLAND_DISPLAY", "wayland-0")
+    check_display()  # a display: no error

@@ -68,3 +68,41 @@ def test_a_bad_distribution_in_a_file_is_a_one_line_scenario_error(tmp_path):
     p.write_text("name: s\nnetwork: straight\nduration_s: {uniform: [5, 1]}\nego: {route: main}\n")
     with pytest.raises(ScenarioError, match=r"s.yaml: field 'duration_s.uniform'"):
         load_scenario(p)
+
+
+MINIMAL = "name: s\nnetwork: straight\nduration_s: 5\nego: {route: main}\n"
+
+
+@pytest.mark.parametrize("text, message", [
+    # a misspelt required key is reported as the unknown key it is, not as the missing one
+    (MINIMAL.replace("duration_s", "duraton_s"), "field 'duraton_s': unknown key, did you mean 'duration_s'?"),
+    (MINIMAL.replace("{route: main}", "{route: main, sped_mps: 3}"), "field 'ego.sped_mps': unknown key, did you mean 'speed_mps'?"),
+    (MINIMAL + "takeover: {ttc: 2}\n", "field 'takeover.ttc': unknown key, did you mean 'ttc_s'?"),
+    (MINIMAL + "events: [{trigger: {type: time, at: 2}, action: {type: cut_in, gapm: 5}}]\n",
+     "field 'events.0.trigger.at': unknown key, did you mean 'at_s'? (and 1 more)"),
+    (MINIMAL + "traffic: {vehicle_types: [{id: car, car_following: {acel: 2}}]}\n",
+     "field 'traffic.vehicle_types.0.car_following.acel': unknown key, did you mean 'accel'?"),
+    (MINIMAL + "zzz: 1\n", "field 'zzz': unknown key (expected one of duration_s, ego, events, name, network, "
+                           "outputs, planner, seed, step_s, takeover, traffic, warmup_s)"),
+])
+def test_an_unknown_key_is_named_with_its_closest_known_key(tmp_path, text, message):
+    p = tmp_path / "s.yaml"
+    p.write_text(text)
+    with pytest.raises(ScenarioError) as err:
+        load_scenario(p)
+    assert str(err.value) == f"{p}: {message}"
+
+
+def test_an_unknown_suite_key_is_named_with_its_closest_known_key(tmp_path):
+    from cosim.suite import SuiteError, load_suite
+
+    p = tmp_path / "suite.yaml"
+    p.write_text("name: x\nplaners: [{name: idm}]\nfamilies: [{scenario: scenarios/cut_in.yaml, variants: 1}]\n")
+    with pytest.raises(SuiteError) as err:
+        load_suite(p)
+    assert str(err.value) == f"{p}: field 'planers': unknown key, did you mean 'planners'?"
+    p.write_text("name: x\nplanners: [{name: idm}]\nfamilies: [{scenario: scenarios/cut_in.yaml, variants: 1, "
+                 "overrides: {duraton_s: 5}}]\n")
+    with pytest.raises(SuiteError, match=r"field 'families.0': scenarios/cut_in.yaml: field 'duraton_s': unknown key, "
+                                         r"did you mean 'duration_s'\?$"):
+        load_suite(p)

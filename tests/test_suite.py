@@ -148,3 +148,54 @@ def test_bench_suite_measures_each_planner_on_its_own(tmp_path):
         assert r["per_worker"] == r["sim_s_per_wall_s"] == pytest.approx(r["sim_s"] / r["wall_s"], rel=0.02)
     assert list((tmp_path / "idm" / "w1" / "runs").glob("**/metrics.json"))  # the runs are there ...
     assert not list(tmp_path.glob("*/w1/runs/**/report.html"))  # ... without reports
+
+
+def test_progress_says_the_runs_own_time_and_the_suites_elapsed_time():
+    from cosim.suite import progress_line
+
+    rec = {"run_id": "cut_in/000/idm", "status": "ok", "wall_s": 4.25}
+    assert progress_line(rec, 3, 9, 61.7) == "[3/9] cut_in/000/idm ok in 4.2 s (62 s elapsed)"
+    bad = dict(rec, status="error", error="timed out after 300 s")
+    assert progress_line(bad, 4, 9, 70.0).endswith("error in 4.2 s (70 s elapsed) ERROR timed out after 300 s")
+
+
+def test_the_console_table_has_the_reports_label_for_autonomous_km():
+    from cosim.cli import suite_table
+    from cosim.reports.suite_report import TAKEOVER_HEAD
+
+    g = {"runs": 3, "error_runs": 0, "distance_km": 0.9, "autonomous_km": 0.25, "takeovers": 1,
+         "takeovers_per_100km": {"value": 400.0}, "collision_rate": {"value": 0.0}, "mean_nuplan_score": 0.8}
+    head, row = suite_table({"planners": {"idm": g}, "ranking": ["idm"]}).splitlines()
+    cells = dict(zip([c.strip() for c in head.split("  ") if c.strip()], row.split()))
+    assert "autonomous km" in TAKEOVER_HEAD and cells["autonomous km"] == "0.25"  # not distance_km (the report's "km")
+    assert "km" not in cells
+
+
+def test_sumo_warnings_come_out_prefixed_with_their_run(capfd):
+    """libsumo writes SUMO's warnings to file descriptor 2: relayed after the run, one prefix per
+    line, at most RELAYED_LINES lines and a count of the rest (real SUMO: a vehicle that must
+    brake harder than it can warns of emergency braking)."""
+    import libsumo as tc
+
+    from cosim.suite import relayed_stderr
+    from cosim.sumo.backend import sumo_binary
+
+    with relayed_stderr("straight/000/idm", " in runs/straight/000/idm/sumo.log", limit=1):
+        tc.start([sumo_binary(False), "-n", "networks/straight/straight.net.xml", "--no-step-log", "true"])
+        try:
+            tc.route.add("r", ["road_0", "road_1"])
+            tc.vehicle.add("stopped", "r", departPos="80", departSpeed="0", departLane="1")
+            tc.simulationStep()
+            tc.vehicle.setSpeed("stopped", 0.0)
+            tc.vehicle.add("late", "r", departPos="10", departSpeed="15", departLane="1")
+            tc.simulationStep()
+            tc.vehicle.setDecel("late", 0.5)
+            tc.vehicle.setEmergencyDecel("late", 1.0)
+            for _ in range(40):
+                tc.simulationStep()
+            os.write(2, b"a second line, written below Python as SUMO does\n")
+        finally:
+            tc.close()
+    err = capfd.readouterr().err.splitlines()
+    assert err[0].startswith("[straight/000/idm] Warning: Vehicle 'late' performs emergency braking"), err
+    assert err[1:] == ["[straight/000/idm] ... and 1 more line(s) in runs/straight/000/idm/sumo.log"]

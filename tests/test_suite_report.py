@@ -333,3 +333,27 @@ def test_a_previous_summary_is_checked_before_use(tmp_path, text, needle):
         S.load_summary(bad)
     with pytest.raises(S.SummaryError, match="not a readable"):
         S.load_summary(tmp_path / "missing.json")
+
+
+def test_chart_bars_tell_zero_from_missing():
+    """A zero-height bar is invisible and a missing bar looks like a zero: a 0 is drawn as a
+    thick line labelled "0", a missing value (no ok run, no autonomous distance) as "n/a"."""
+    from matplotlib.figure import Figure
+
+    records = [rec("idm", "cut_in", 0, takeovers=[], nuplan=0.0),
+               rec("idm", "red_light", 0, status="error", error="boom"),
+               rec("driveirl", "cut_in", 0, takeovers=["ttc"], nuplan=0.5),
+               rec("driveirl", "red_light", 0, auto_km=0.0, takeovers=[], nuplan=0.75)]
+    s = S.summarize(records)
+
+    def texts(value, labels):
+        ax = Figure().add_subplot()
+        R._bars(ax, s, value, with_all=True, labels=labels)
+        return sorted(t.get_text() for t in ax.texts), len(ax.lines)
+
+    rate = lambda g: g["takeovers_per_100km"]["value"]  # noqa: E731
+    # idm: 0 on cut_in and all, n/a on red_light (error only); driveirl: n/a on red_light (no km)
+    assert texts(rate, "zero") == (["0", "0", "n/a", "n/a"], 2)
+    # nuPlan: idm 0 (cut_in, all) and n/a (red_light); driveirl 0.50, 0.75, mean 0.62
+    assert texts(lambda g: g["mean_nuplan_score"], "all") == (["0", "0", "0.50", "0.62", "0.75", "n/a"], 2)
+    assert R._takeover_figure(s)[:4] == R._scores_figure(s)[:4] == b"\x89PNG"

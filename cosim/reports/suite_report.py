@@ -143,8 +143,10 @@ def _blocks(summary: dict, has_report) -> list[tuple]:
     else:
         blocks.append(("p", "No takeovers."))
     blocks += [("img", "takeover_rate", "Takeovers per 100 km of autonomous driving, per family and planner "
-                                        "('all': every family), with exact 95% Poisson intervals."),
-               ("img", "scores", "Mean nuPlan score and mean safety score per family and planner (ok runs).")]
+                                        "('all': every family), with exact 95% Poisson intervals; n/a: no "
+                                        "autonomous distance."),
+               ("img", "scores", "Mean nuPlan score and mean safety score per family and planner (ok runs); "
+                                 "n/a: no ok run.")]
     blocks.append(("h2", "Worst runs"))
     wrows = []
     for p, runs in summary["worst_runs"].items():
@@ -174,25 +176,39 @@ def _blocks(summary: dict, has_report) -> list[tuple]:
 
 
 # ---- figures --------------------------------------------------------------------------------------
-def _bars(ax, summary: dict, value, with_all: bool, yerr=None, legend: bool = True) -> None:
-    """Grouped bars: one group per family (plus 'all'), one bar per planner."""
+def _bars(ax, summary: dict, value, with_all: bool, yerr=None, legend: bool = True, labels: str = "zero") -> None:
+    """Grouped bars: one group per family (plus 'all'), one bar per planner. A 0 is drawn as a
+    thick line on the axis labelled "0" (a zero-height bar is invisible) and a missing value
+    (None: no ok run, no distance) as "n/a", so neither reads as the other. ``labels``: "zero"
+    labels only the zeros, "all" every bar with its value (2 decimals)."""
     planners = summary["totals"]["planners"]
     families = summary["totals"]["families"] + (["all"] if with_all else [])
     width = 0.8 / max(1, len(planners))
     colours = [f"C{i % 10}" for i in range(len(planners))]
+    crowded = len(planners) * len(families) > 16
+    text = dict(textcoords="offset points", ha="center", va="bottom", fontsize=6 if crowded else 7,
+                rotation=90 if crowded else 0)
     for i, p in enumerate(planners):
         xs, ys, lo, hi = [], [], [], []
         for j, f in enumerate(families):
             g = summary["planners"][p] if f == "all" else summary["families"].get(p, {}).get(f)
             v = value(g) if g else None
+            x = j - 0.4 + width * (i + 0.5)
             if v is None:
+                ax.annotate("n/a", (x, 0), xytext=(0, 2), color="0.45", **text)
                 continue
-            xs.append(j - 0.4 + width * (i + 0.5))
+            xs.append(x)
             ys.append(v)
             if yerr:
                 a, b = yerr(g)
                 lo.append(max(0.0, v - a))
                 hi.append(max(0.0, b - v))
+            if v == 0:
+                ax.plot([x - 0.4 * width, x + 0.4 * width], [0, 0], color=colours[i], lw=3, solid_capstyle="butt",
+                        zorder=3)
+            if v == 0 or labels == "all":
+                ax.annotate("0" if v == 0 else f"{v:.2f}", (x, v), xytext=(0, 2),
+                            bbox=dict(boxstyle="square,pad=0.1", fc="white", ec="none", alpha=0.8), **text)
         if xs:
             ax.bar(xs, ys, width, color=colours[i], label=p,
                    yerr=[lo, hi] if yerr else None, capsize=3 if yerr else 0, error_kw={"elinewidth": 1})
@@ -227,8 +243,8 @@ def _scores_figure(summary: dict) -> bytes:
     fig = Figure(figsize=(_figure_width(summary), 6.5), layout="constrained")
     for i, (key, label) in enumerate((("mean_nuplan_score", "nuPlan score"), ("mean_safety", "safety score"))):
         ax = fig.add_subplot(2, 1, i + 1)
-        _bars(ax, summary, lambda g, k=key: g[k], with_all=True, legend=i == 0)
-        ax.set_ylim(0, 1.05)
+        _bars(ax, summary, lambda g, k=key: g[k], with_all=True, legend=i == 0, labels="all")
+        ax.set_ylim(0, 1.15)  # room for the value labels
         ax.set_ylabel(f"mean {label}")
     return png(fig)
 

@@ -5,8 +5,10 @@ message is one line naming the file, the field and what was expected.
 """
 from __future__ import annotations
 
+import difflib
+import types
 from pathlib import Path
-from typing import Annotated, Any, Literal, Union
+from typing import Annotated, Any, Literal, Union, get_args, get_origin
 
 from pydantic import BaseModel, ConfigDict, Field, ValidationError, field_validator, model_validator
 
@@ -396,10 +398,17 @@ class RecordConfig(_Model):
 
 
 def format_validation_error(path: Path, err: ValidationError) -> str:
-    e = err.errors()[0]
-    tags = {"function-after[_event_references(), Scenario]"} | _DISCRIMINATOR_TAGS
-    loc = ".".join(str(p) for p in e["loc"] if not isinstance(p, str) or p not in tags)
+    """One line: the file, the field and what was expected. An unknown key comes first (a
+    misspelt required key is also a missing one: the misspelling is the news), with the closest
+    known key of that mapping when there is one."""
+    errors = err.errors()
+    extras = [e for e in errors if e["type"] == "extra_forbidden"]
+    e = extras[0] if extras else errors[0]
+    model = _root_models().get(err.title)
+    shown, _ = _walk(model, e["loc"])
+    loc = ".".join(shown)
     msg = e["msg"]
+    explained = 0  # errors the unknown key accounts for (its correct spelling is missing)
     if e["type"] == "value_error" and msg.startswith("Value error, "):
         msg = msg[len("Value error, "):]
         head, sep, rest = msg.partition(": ")
@@ -407,11 +416,64 @@ def format_validation_error(path: Path, err: ValidationError) -> str:
             loc = ".".join(p for p in (loc, head) if p)
             msg = rest
     if e["type"] == "extra_forbidden":
-        msg = "unknown key"
+        _, known = _walk(model, e["loc"][:-1])
+        close = difflib.get_close_matches(str(e["loc"][-1]), known, n=1)
+        if close:
+            msg = f"unknown key, did you mean '{close[0]}'?"
+            explained = sum(o["type"] == "missing" and tuple(o["loc"]) == (*e["loc"][:-1], close[0]) for o in errors)
+        else:
+            msg = f"unknown key (expected one of {', '.join(known)})" if known else "unknown key"
     elif e["type"] == "missing":
         msg = "required field is missing"
-    extra = f" (and {len(err.errors()) - 1} more)" if len(err.errors()) > 1 else ""
+    more = len(errors) - 1 - explained
+    extra = f" (and {more} more)" if more else ""
     return f"{path}: field '{loc or '<root>'}': {msg}{extra}"
+
+
+def _root_models() -> dict[str, type[BaseModel]]:
+    """The file-level models by name (a ValidationError's ``title``)."""
+    return {m.__name__: m for m in (Scenario, Suite, RecordConfig)}
+
+
+def _walk(model: type[BaseModel] | None, loc: tuple) -> tuple[list[str], list[str]]:
+    """Follow an error location through ``model``'s field types: (the location as the user
+    wrote it, without discriminator tags and validator names; the keys the mapping at its end
+    may hold, [] where that cannot be told)."""
+    if model is None:
+        return [str(p) for p in loc if p not in _DISCRIMINATOR_TAGS], []
+    cands: list = [model]
+    shown = []
+    for part in loc:
+        if isinstance(part, str) and part.startswith("function-"):
+            continue  # a validator's name, not a key
+        nxt, is_key, members = [], False, [u for tp in cands for u in _members(tp)]
+        for t in members:
+            if isinstance(part, int) and get_origin(t) in (list, tuple):
+                nxt += [a for a in get_args(t) if a is not Ellipsis][:1]
+                is_key = True
+            elif isinstance(t, type) and issubclass(t, BaseModel):
+                if part in t.model_fields:
+                    nxt.append(t.model_fields[part].annotation)
+                    is_key = True
+                elif "type" in t.model_fields and part in get_args(t.model_fields["type"].annotation):
+                    nxt.append(t)  # a discriminated union's tag: the same mapping, this member
+        if not nxt and isinstance(part, str) and len(members) > 1:
+            continue  # the name of a plain union's member ('str' of str | list[str])
+        if is_key or not nxt:  # not a tag (an unknown key, or a place the types do not say)
+            shown.append(str(part))
+        cands = nxt
+    keys = {k for tp in cands for u in _members(tp) if isinstance(u, type) and issubclass(u, BaseModel)
+            for k in u.model_fields}
+    return shown, sorted(keys)
+
+
+def _members(tp) -> list:
+    """The alternatives of a Union / Optional / Annotated type, else [tp]."""
+    if get_origin(tp) is Annotated:
+        return _members(get_args(tp)[0])
+    if get_origin(tp) in (Union, types.UnionType):
+        return [m for a in get_args(tp) for m in _members(a)]
+    return [tp]
 
 
 def parse_scenario(data: dict, source: str | Path = "<scenario>") -> Scenario:

@@ -1,6 +1,6 @@
 # CI smoke suite (.ci/run): a few short variants of three families for the three planner kinds;
-# at most about 3 minutes on 2 cores. Checks the whole suite path: workers, results.jsonl,
-# summary.json and the takeover-rate report.
+# 25-60 s on 2 cores (33 s and 25 s measured on the shared development VM). Checks
+# the whole suite path: workers, results.jsonl, summary.json and the takeover-rate report.
 name: smoke
 seed: 7
 workers: 2
