@@ -296,6 +296,22 @@ def test_files_written(written):
     assert "∞" in md  # driveirl's red_light: no takeover, no finite upper bound
 
 
+def test_paired_comparison_in_summary_and_report(written, records):
+    """driveirl and idm share cut_in/0, cut_in/1 and red_light/0 (idm's red_light/1 errored):
+    driveirl 1 takeover on 3 x 8 km, idm 3; the pair is in ranking order, its sentence in the report."""
+    out, paths, summary = written
+    (pair,) = summary["paired"]
+    assert (pair["a"], pair["b"]) == tuple(summary["ranking"]) == ("driveirl", "idm")
+    assert pair["variants"] == 3
+    assert pair["outcomes"] == {"both_fail": 1, "only_a": 0, "only_b": 1, "neither": 1, "p_mcnemar": 1.0}
+    r = pair["takeover_rate_ratio"]
+    assert (r["takeovers_a"], r["takeovers_b"]) == (1, 3) and r["ratio"] == pytest.approx(1 / 3)
+    assert r["p"] == pytest.approx(0.625)  # binomtest(1, 4, 1/2), two-sided
+    md = paths["markdown"].read_text()
+    assert "## Paired comparisons" in md and pair["sentence"] in md
+    assert "no significant difference in takeover rate" in pair["sentence"]
+
+
 def test_html_self_contained(written):
     _, paths, _ = written
     page = paths["html"].read_text()

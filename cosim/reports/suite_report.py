@@ -101,6 +101,32 @@ def _comparison_rows(entries: list[dict]) -> list[list]:
 COMPARISON_HEAD = ["status", "planner", "family", "metric", "previous", "now", "p (rose)", "p (fell)"]
 
 
+PAIRED_HEAD = ["A", "B", "variants", "both fail", "only A", "only B", "neither", "McNemar p",
+               "takeover rate A/B [95% CI]", "p", "nuPlan A - B [95% CI]"]
+
+
+def _paired_blocks(pairs: list[dict]) -> list[tuple]:
+    """Paired comparisons on the same variants (cosim/reports/paired.py): a table and a verdict
+    sentence per pair of planners."""
+    if not pairs:
+        return []
+    rows = []
+    for c in pairs:
+        o, r = c["outcomes"], c["takeover_rate_ratio"]
+        nup = c["score_difference"]["nuplan_score"]
+        diff = "-" if nup["mean"] is None else f"{nup['mean']:+.3f} [{nup['lo']:+.3f}, {nup['hi']:+.3f}]"
+        ratio = "-" if r["p"] is None else f"{_f(r['ratio'], 2) if r['ratio'] is not None else '∞'} " \
+            f"[{_f(r['lo'], 2)}, {_f(r['hi'], 2) if r['hi'] is not None else '∞'}]"
+        rows.append([c["a"], c["b"], c["variants"], o["both_fail"], o["only_a"], o["only_b"], o["neither"],
+                     _fp(o["p_mcnemar"]), ratio, _fp(r["p"]), diff])
+    return [("h2", "Paired comparisons (each pair of planners on the variants both finished)"),
+            ("p", "A variant fails for a planner when its run had a takeover or an at-fault collision. "
+                  "McNemar: exact test on the variants only one of the two failed. Takeover rate ratio "
+                  "per autonomous km with the exact conditional test (two-sided; the test --compare uses "
+                  "against a previous report), nuPlan score difference with a paired bootstrap interval."),
+            ("table", PAIRED_HEAD, rows), *(("p", c["sentence"]) for c in pairs)]
+
+
 def _blocks(summary: dict, has_report) -> list[tuple]:
     """The report as a list of blocks: ("h1"|"h2"|"p", text), ("table", head, rows) where a cell
     is text or ("link", text, href), ("img", kind, caption)."""
@@ -126,6 +152,7 @@ def _blocks(summary: dict, has_report) -> list[tuple]:
                ("table", ["planner"] + TAKEOVER_HEAD, [[p] + _takeover_cells(g) for p, g in ranked]),
                ("h2", "Per planner: safety and scores"),
                ("table", ["planner"] + SCORE_HEAD, [[p] + _score_cells(g) for p, g in ranked]),
+               *_paired_blocks(summary.get("paired") or []),
                ("h2", "Per planner and family: takeovers"),
                ("table", ["planner", "family"] + TAKEOVER_HEAD + ["reasons"],
                 [[p, f] + _takeover_cells(g) + [_reasons_text(g["takeover_reasons"])]

@@ -9,6 +9,9 @@ earlier one (the numbers behind the takeover-rate report, :mod:`cosim.reports.su
   nuPlan score, the autonomous distance fraction; the worst runs; the error runs). It is a pure
   function of the *set* of records: same records in any order, same summary, byte for byte
   once dumped with :func:`dumps` (no wall times, no dates; floats rounded to 6 significant digits);
+* ``paired``: every pair of planners compared on the variants both finished
+  (:mod:`cosim.reports.paired`: outcome table, takeover-rate ratio with the exact conditional
+  test, paired bootstrap of the score differences, a verdict sentence), safest-ranked first;
 * :func:`compare` tests a summary against a previous one (exact conditional Poisson test for the
   takeover rate, Fisher's exact test for the collision rate, one-sided, alpha 0.05).
 
@@ -22,6 +25,8 @@ import warnings
 from pathlib import Path
 
 from scipy import stats
+
+from cosim.reports.paired import compare_all
 
 SCHEMA = "cosim.suite_report/1"  # the summary format's id (named for the module that wrote it first)
 LEVEL = 0.95  # confidence level of every interval
@@ -311,6 +316,7 @@ def summarize(records: list[dict], suite: dict | None = None, worst_n: int | Non
         "reasons": per_reason,
         "worst_runs": worst,
         "errors": errors,
+        "paired": compare_all(recs, ranking(per_planner)),
     }
     return _round(summary)
 
