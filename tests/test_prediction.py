@@ -226,3 +226,23 @@ def test_idm_free_road_stopped_and_closing_on_the_ego():
     assert np.all(D[:, 1] == 0.0) and np.all(V[:, 1] == 0.0)
     assert V[-1, 2] < 0.5 and D[-1, 2] < 30.0 - cfg.min_gap + 0.5  # stops behind the ego
     np.testing.assert_allclose(np.diff(D, axis=0), 0.1 * (V[1:] + V[:-1]))  # trapezoidal distance
+
+
+@pytest.mark.parametrize("M", [1, 3, 8, 16])
+def test_idm_on_python_floats_is_numpys_bit_for_bit(M, monkeypatch):
+    """Few vehicles run on Python floats (_idm_scalar): the same D and V as the numpy loop."""
+    import driveirl.planning.prediction as pr
+
+    cfg = PredictionConfig()
+    rng = np.random.default_rng(M)
+    v0 = rng.uniform(0.0, 20.0, M)
+    g0 = np.where(rng.random(M) < 0.2, 1e6, rng.uniform(0.5, 60.0, M))
+    lead = np.array([rng.choice([j for j in range(M + 1) if j != i]) for i in range(M)])
+    a_hi = np.where(v0 < 0.5, 0.0, cfg.accel_max)
+    args = (g0, lead, v0, rng.uniform(8.0, 20.0, M), a_hi, 7.5, 0.2, 40, cfg)
+    fast = pr._idm(*args)
+    monkeypatch.setattr(pr, "SCALAR_IDM_MAX", -1)  # force the numpy loop
+    slow = pr._idm(*args)
+    for a, b in zip(fast, slow):
+        assert a.shape == b.shape == (41, M)
+        np.testing.assert_array_equal(a, b)
