@@ -216,6 +216,9 @@ def build_parser() -> argparse.ArgumentParser:
     from cosim.calibration import add_calibrate_parser
 
     add_calibrate_parser(sub)
+    from cosim.search.cli import add_search_parser
+
+    add_search_parser(sub)
     return p
 
 
