@@ -4,7 +4,7 @@ Writes into the run folder:
   metrics.json   the paper's metrics and the resolved scenario and versions (deterministic)
   timing.json    planner wall times and run wall time (not deterministic, kept apart)
   log.npz        the per-step RunLog (ego, plan, nearby agents); expert_log.npz beside it
-  report.md, report.html, timeseries.png, topdown.png, replay.gif   the per-run report (cosim/reports/run_report.py)
+  report.md, report.html, timeseries.png, topdown.png   the per-run report (cosim/reports/run_report.py)
   INCOMPLETE     present only while the run is being made: a folder that still has it was
                  interrupted or failed, and its files are not a finished run
 """

@@ -262,7 +262,7 @@ class Outputs(_Model):
     dir: str | None = None
     log: bool = True
     report: bool = Field(True, description="report.md and the self-contained report.html")
-    replay: bool = Field(True, description="replay.gif in the report (about 1.5 s to render a 30 s run)")
+    replay: bool = Field(True, description="the interactive replay in report.html (the run's data embedded, a few hundred kB for a 30 s run)")
     expert_reference: bool = Field(True, description="also run the expert on the same seed for L2")
 
 
