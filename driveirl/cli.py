@@ -18,6 +18,8 @@ def build_parser() -> argparse.ArgumentParser:
     b.add_argument("--threads", type=int_at_least(1), default=1, help="torch threads (default 1)")
     b.add_argument("--seed", type=int, default=0, help="scene seed (default 0)")
     b.add_argument("--no-safety-filter", action="store_true", help="skip the safety filter")
+    b.add_argument("--planner", default="driveirl",
+                   help="registered planner to time, e.g. pdm_closed or idm (default driveirl)")
     t = sub.add_parser("train", help="max-entropy IRL training of the scoring network")
     t.add_argument("config", help="training config YAML, e.g. driveirl/learning/configs/train_default.yaml")
     t.add_argument("--out", help="checkpoint path (default: the config's out)")

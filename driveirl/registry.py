@@ -7,7 +7,7 @@ import sys
 
 from driveirl.api import Planner, PlannerConfigError
 
-BUILTIN = ("driveirl", "idm", "idm_ngsim", "constant_speed", "expert_projection")
+BUILTIN = ("driveirl", "idm", "idm_ngsim", "constant_speed", "pdm_closed", "expert_projection")
 
 # IDM calibrated on the NGSIM I-80 pairs (reference/NOTES.md, "Car-following on real human
 # data": pooled calibration, held-out spacing RMSE 3.18 m); the options given override these.
@@ -32,6 +32,9 @@ def make_planner(name: str, options: dict | None = None) -> Planner:
         elif name == "constant_speed":
             from driveirl.baselines.constant_speed import ConstantSpeedPlanner
             planner = ConstantSpeedPlanner(**options)
+        elif name == "pdm_closed":
+            from driveirl.baselines.pdm_closed import PDMClosedPlanner
+            planner = PDMClosedPlanner(**options)
         elif name == "driveirl":
             from driveirl.planning.planner import DriveIRLPlanner
             planner = DriveIRLPlanner(**options)

@@ -8,11 +8,15 @@ grid is 5 Dubins radii x ceil(n_proposals / 5) accelerations evenly spaced over 
 m/s^2. Times the whole ``plan()`` call on ``threads`` torch threads after ``warmup`` calls;
 also the first call alone (``first_call_ms``) and, before it, importing and building the planner
 (``import_and_build_s``: in a fresh process, as ``driveirl bench`` is, the start-up a run pays).
+``--planner NAME`` times another registered planner (e.g. ``pdm_closed``) on the same scene with
+its own proposals (``--proposals`` and ``--no-safety-filter`` are DriveIRL's), in the same JSON
+plus its name.
 """
 from __future__ import annotations
 
 import json
 import math
+import sys
 import time
 import warnings
 
@@ -91,7 +95,9 @@ def bench_config(n_proposals: int, n_radii: int = 5) -> ProposalConfig:
 
 
 def run_bench(n_proposals: int = 150, n_agents: int = 40, iters: int = 200, warmup: int = 20,
-              threads: int = 1, seed: int = 0, safety_filter: bool = True) -> dict:
+              threads: int = 1, seed: int = 0, safety_filter: bool = True, planner: str = "driveirl") -> dict:
+    if planner != "driveirl":
+        return _run_other(planner, n_agents, iters, warmup, threads, seed)
     inp, map_, route = synthetic_scene(n_agents, seed)
     t_import = time.perf_counter()
     from driveirl.planning.planner import DriveIRLPlanner
@@ -132,8 +138,62 @@ def run_bench(n_proposals: int = 150, n_agents: int = 40, iters: int = 200, warm
     }
 
 
+def _timed(planner, inp, iters: int, warmup: int):
+    """(first call [ms], plan() times (iters,) [ms], per-stage times, last result)."""
+    t_first = time.perf_counter()
+    planner.plan(inp)
+    first_ms = (time.perf_counter() - t_first) * 1e3
+    for _ in range(warmup):
+        planner.plan(inp)
+    totals, stages, res = [], {}, None
+    for _ in range(iters):
+        t0 = time.perf_counter()
+        res = planner.plan(inp)
+        totals.append((time.perf_counter() - t0) * 1e3)
+        for k, val in res.timing_ms.items():
+            stages.setdefault(k, []).append(val)
+    return first_ms, np.asarray(totals), stages, res
+
+
+def _run_other(name: str, n_agents: int, iters: int, warmup: int, threads: int, seed: int) -> dict:
+    """The same benchmark for another registered planner (``--planner``, e.g. pdm_closed) with
+    its own proposals; ``threads`` caps BLAS threads (the rule-based planners use numpy only)."""
+    inp, map_, route = synthetic_scene(n_agents, seed)
+    from driveirl.planning.scoring import limit_blas_threads
+
+    limit_blas_threads(int(threads))
+    t_import = time.perf_counter()
+    from driveirl.registry import make_planner
+
+    planner = make_planner(name)
+    planner.reset(map_, route)
+    t_built = time.perf_counter()
+    first_ms, a, stages, res = _timed(planner, inp, iters, warmup)
+    n_props = 0 if res.proposals_xy is None else int(len(res.proposals_xy))
+    return {
+        "planner": name,
+        "p50_ms": round(float(np.percentile(a, 50)), 3),
+        "p99_ms": round(float(np.percentile(a, 99)), 3),
+        "mean_ms": round(float(a.mean()), 3),
+        "first_call_ms": round(first_ms, 3),
+        "import_and_build_s": round(t_built - t_import, 3),
+        "n_proposals": n_props,
+        "n_safe": int(np.sum(res.safe_mask)) if res.safe_mask is not None else n_props,
+        "n_agents": int(n_agents),
+        "iters": int(iters),
+        "threads": int(threads),
+        "stages_p50_ms": {k: round(float(np.percentile(v, 50)), 3) for k, v in stages.items()},
+    }
+
+
 def main(args) -> int:
-    out = run_bench(args.proposals, args.agents, args.iters, args.warmup, args.threads,
-                    args.seed, not args.no_safety_filter)
+    from driveirl.registry import PlannerLoadError
+
+    try:
+        out = run_bench(args.proposals, args.agents, args.iters, args.warmup, args.threads,
+                        args.seed, not args.no_safety_filter, getattr(args, "planner", "driveirl"))
+    except PlannerLoadError as err:
+        print(f"driveirl bench: {err}", file=sys.stderr)
+        return 2
     print(json.dumps(out, indent=2))
     return 0

@@ -1,6 +1,7 @@
 # The nightly stress suite: randomized variants of every scenario family for DriveIRL with and
-# without its safety filter, IDM and constant speed (516 runs, at most 33,560 simulated s: an estimated
-# 45-55 min on 2 cores from the measured throughput, docs/suite.md); .github/workflows/nightly.yml runs it on a
+# without its safety filter, IDM, constant speed and PDM-Closed (645 runs, at most 41,950 simulated s: an
+# estimated 60-75 min on 2 cores, the 4-planner throughput of docs/suite.md scaled, PDM-Closed's slower
+# plan() included, not re-measured); .github/workflows/nightly.yml runs it on a
 # schedule and publishes the report. Compare with the previous night: --compare PREV/summary.json
 name: nightly
 seed: 2026
@@ -13,6 +14,7 @@ planners:
   - {name: driveirl, label: driveirl_nofilter, options: {safety_filter: false}}
   - {name: idm}
   - {name: constant_speed}
+  - {name: pdm_closed}
 families:
   - {scenario: ../cut_in.yaml, variants: 14}
   - {scenario: ../hard_brake.yaml, variants: 14}

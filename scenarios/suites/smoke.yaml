@@ -1,4 +1,4 @@
-# CI smoke suite (.ci/run): a few short variants of three families for the three planner kinds;
+# CI smoke suite (.ci/run): a few short variants of three families for DriveIRL, IDM, constant speed and PDM-Closed;
 # 25-60 s on 2 cores (33 s and 25 s measured on the shared development VM). Checks
 # the whole suite path: workers, results.jsonl, summary.json and the takeover-rate report.
 name: smoke
@@ -11,6 +11,7 @@ planners:
   - {name: driveirl}
   - {name: idm}
   - {name: constant_speed}
+  - {name: pdm_closed}
 families:
   - {scenario: ../cut_in.yaml, variants: 1}
   - {scenario: ../hard_brake.yaml, variants: 1}
