@@ -1,7 +1,7 @@
 # The nightly stress suite: randomized variants of every scenario family for DriveIRL with and
-# without its safety filter, IDM, constant speed and PDM-Closed (645 runs, at most 41,950 simulated s: an
-# estimated 60-75 min on 2 cores, the 4-planner throughput of docs/suite.md scaled, PDM-Closed's slower
-# plan() included, not re-measured); .github/workflows/nightly.yml runs it on a
+# without its safety filter, IDM, constant speed and PDM-Closed, and the regression scenarios
+# (scenarios/regressions/: failures cosim search found) once each (720 runs, at most 44,200
+# simulated s: an estimated 65-80 min on 2 cores from docs/suite.md's throughput, not re-measured); .github/workflows/nightly.yml runs it on a
 # schedule and publishes the report. Compare with the previous night: --compare PREV/summary.json
 name: nightly
 seed: 2026
@@ -26,3 +26,18 @@ families:
   - {scenario: ../turn_left.yaml, variants: 14}
   - {scenario: ../dense_traffic.yaml, variants: 14}
   - {scenario: ../strip_route.yaml, variants: 3}
+  - {scenario: ../regressions/cut_in_t0000_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_t0013_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_t0014_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_t0018_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_t0019_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_t0022_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_t0024_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_t0026_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_t0028_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_t0029_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_t0030_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_t0032_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_t0033_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_t0035_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_t0039_no_safe_proposal.yaml, variants: 1}
