@@ -315,7 +315,7 @@ def test_paired_comparison_in_summary_and_report(written, records):
 def test_html_self_contained(written):
     _, paths, _ = written
     page = paths["html"].read_text()
-    assert not re.search(r"https?://|<link|<script|@import|url\(", page)
+    assert not re.search(r"https?://|<link|<script[^>]*\bsrc=|@import|url\(", page)  # inline scripts only
     srcs = re.findall(r'src="([^"]+)"', page)
     assert len(srcs) == 2 and all(s.startswith("data:image/png;base64,") for s in srcs)
     assert base64.b64decode(srcs[0].split(",", 1)[1])[:4] == b"\x89PNG"

@@ -2,6 +2,9 @@
 ``report.html`` (with figures) from the run records of ``results.jsonl``, written by
 :func:`write_suite_report` from the summary of :mod:`cosim.reports.suite_summary`.
 
+report.html also gets :mod:`cosim.reports.suite_page`'s interactive table of every run and the
+overlays of each variant's planners; report.md a line pointing there.
+
 Every number is defined in docs/suite_report.md. Drawing goes through ``matplotlib.figure.Figure``
 with the Agg canvas (no pyplot), as cosim/reports/run_report.py.
 """
@@ -14,6 +17,7 @@ from pathlib import Path
 
 from matplotlib.figure import Figure
 
+from cosim.reports import suite_page
 from cosim.reports.document import html_page, markdown, png
 from cosim.reports.suite_summary import (SummaryError, comparison_block, compare, dumps, load_records,
                                           load_summary, summarize)
@@ -284,7 +288,9 @@ def write_suite_report(out_dir: Path, records: list[dict], summary: dict, previo
     With ``previous`` (an earlier summary.json's content) the comparison (:func:`compare`) goes
     into summary.json under "comparison" and into the report, regressions first. Links to the
     runs' report.html are relative to ``out_dir`` and drawn only where the file exists.
-    ``records`` are the run records the summary came from (only used to find the run folders).
+    ``records`` are the run records the summary came from (the run folders, and report.html's
+    interactive table of every run with the overlays of each variant's planners from their
+    log.npz: :mod:`cosim.reports.suite_page`).
     """
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -305,9 +311,11 @@ def write_suite_report(out_dir: Path, records: list[dict], summary: dict, previo
         paths[kind].write_bytes(data)
     blocks = _blocks(summary, has_report)
     paths["markdown"] = out_dir / FILES["markdown"]
-    paths["markdown"].write_text(markdown(blocks, FILES))
+    paths["markdown"].write_text(markdown(suite_page.with_runs(blocks, page=False), FILES))
+    data = suite_page.build(records, summary["totals"]["planners"], has_report, suite_page.log_loader(out_dir))
+    page = html_page(suite_page.with_runs(blocks, page=True), images, FILES)
     paths["html"] = out_dir / FILES["html"]
-    paths["html"].write_text(html_page(blocks, images, FILES))
+    paths["html"].write_text(page.replace(f"<p>{suite_page.SLOT}</p>", suite_page.page_html(data), 1))
     return paths
 
 
