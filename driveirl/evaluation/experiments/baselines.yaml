@@ -8,6 +8,7 @@ rows:
   - {label: Base (ours), checkpoint: default, options: {safety_filter: false}}
   - {label: IDM, planner: {name: idm}}
   - {label: IDM (NGSIM-calibrated; ours), planner: {name: idm_ngsim}}
+  - {label: PDM-Closed (ours), planner: {name: pdm_closed}}
   - {label: CS lane follow, planner: {name: constant_speed}}
 paper:
   Expert: [1.000, 0.984, 1.000, 0.000, 0.000, 0.000]
