@@ -10,6 +10,7 @@ that planners can vectorise over proposals x time x agents without ragged shapes
 from __future__ import annotations
 
 import enum
+import dataclasses
 from dataclasses import dataclass, field
 from typing import Protocol, runtime_checkable
 
@@ -177,6 +178,22 @@ class PlannerConfigError(ValueError):
     """A planner cannot be built from its options or files (e.g. a checkpoint that is not one);
     the message is one line naming the option or file. Raised by constructors, so the harness
     reports it before any simulation."""
+
+
+def as_config(cls, value, name: str):
+    """``value`` as a ``cls`` config: None (the defaults), an instance, or a mapping of its fields
+    (planner options read from JSON / YAML, e.g. ``{"safety_cfg": {"brake_decel": 3.5}}``);
+    ``TypeError`` naming the option and the unknown fields otherwise."""
+    if value is None:
+        return cls()
+    if isinstance(value, cls):
+        return value
+    if not isinstance(value, dict):
+        raise TypeError(f"{name} must be a mapping of {cls.__name__} fields, got {type(value).__name__}")
+    unknown = sorted(set(value) - {f.name for f in dataclasses.fields(cls)})
+    if unknown:
+        raise TypeError(f"{name}: unknown {cls.__name__} fields {unknown}")
+    return cls(**value)
 
 
 @runtime_checkable

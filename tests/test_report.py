@@ -83,7 +83,9 @@ def test_files_and_self_contained_html(full):
     # one file: no network at view time (no links out, no external script, style or image)
     assert "http" not in page and "<link" not in page and "url(" not in page and " src=" not in page
     assert page.count("<script") == 2  # the replay's data and its script, both inline
-    js, css = R.viewer_assets()
+    from cosim.reports.document import viewer_asset
+
+    js, css = viewer_asset("replay.js"), viewer_asset("replay.css")
     assert js in page and css in page and "http" not in js + css and "</script" not in js.lower()
     data = _replay_json(page)
     assert data == json.loads(replay_data.to_json(replay_data.build(record, log, dataclasses.replace(

@@ -12,6 +12,8 @@ import base64
 import html
 import io
 import math
+from functools import lru_cache
+from importlib import resources
 
 
 CSS = ("body{font-family:sans-serif;max-width:1200px;margin:2em auto;color:#222}"
@@ -97,3 +99,21 @@ def html_page(blocks: list[tuple], images: dict[str, bytes], files: dict[str, st
                          f"<figcaption>{e(b[2])}</figcaption></figure>")
     parts.append("</body></html>")
     return "\n".join(parts) + "\n"
+
+
+@lru_cache(maxsize=None)
+def viewer_asset(name: str) -> str:
+    """A file of the package's viewer folder (cosim/reports/viewer/: the pages' scripts and
+    styles, package data), as text."""
+    return resources.files("cosim.reports").joinpath("viewer", name).read_text(encoding="utf-8")
+
+
+def inline_app(prefix: str, app: str, data_json: str, noscript: str) -> str:
+    """An interactive piece of a page, all inline: its mount point ``<div id=prefix>``, the
+    viewer's ``app``.css, the data as ``<script type="application/json" id="prefix-data">``
+    (``data_json`` must be safe inside a script element) and ``app``.js."""
+    return (f'<div id="{prefix}" class="{prefix}"><noscript>{noscript}</noscript></div>\n'
+            f"<style>{viewer_asset(app + '.css')}</style>\n"
+            f'<script type="application/json" id="{prefix}-data">{data_json}</script>\n'
+            f"<script>{viewer_asset(app + '.js')}</script>")
+

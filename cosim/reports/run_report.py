@@ -14,15 +14,13 @@ from __future__ import annotations
 
 import json
 import zipfile
-from functools import lru_cache
-from importlib import resources
 from pathlib import Path
 
 import numpy as np
 
 from cosim.metrics import comfort_signals, lead_gap, min_ttc
 from cosim.reports import criteria, replay_data
-from cosim.reports.document import fmt, html_page, markdown
+from cosim.reports.document import fmt, html_page, inline_app, markdown
 from driveirl.runlog import RunLog
 
 FILES = {"markdown": "report.md", "html": "report.html", "timeseries": "timeseries.png", "topdown": "topdown.png"}
@@ -97,20 +95,9 @@ def regenerate(run_dir: Path, replay: bool = True) -> dict[str, Path]:
 
 
 # ---- the viewer ---------------------------------------------------------------------------
-@lru_cache(maxsize=1)
-def viewer_assets() -> tuple[str, str]:
-    """(replay.js, replay.css) of the package, as text."""
-    folder = resources.files("cosim.reports").joinpath("viewer")
-    return folder.joinpath("replay.js").read_text(encoding="utf-8"), folder.joinpath("replay.css").read_text(encoding="utf-8")
-
-
 def viewer_html(data: dict) -> str:
     """The replay as a piece of the page: its mount point, style, data and script, all inline."""
-    js, css = viewer_assets()
-    return (f'<div id="rv" class="rv"><noscript>The replay needs JavaScript.</noscript></div>\n'
-            f"<style>{css}</style>\n"
-            f'<script type="application/json" id="rv-data">{replay_data.to_json(data)}</script>\n'
-            f"<script>{js}</script>")
+    return inline_app("rv", "replay", replay_data.to_json(data), "The replay needs JavaScript.")
 
 
 # ---- helpers ------------------------------------------------------------------------------

@@ -21,13 +21,12 @@ from __future__ import annotations
 
 import math
 import zipfile
-from functools import lru_cache
-from importlib import resources
 from pathlib import Path
 from typing import Callable
 
 import numpy as np
 
+from cosim.reports.document import inline_app
 from cosim.reports.replay_data import quantize, step_at, to_json
 from driveirl.runlog import MODE_PLANNER, RunLog
 
@@ -217,19 +216,10 @@ def log_loader(out_dir: Path) -> Callable[[str], RunLog | None]:
     return load
 
 
-@lru_cache(maxsize=1)
-def assets() -> tuple[str, str]:
-    """(suite.js, suite.css) of the package, as text."""
-    folder = resources.files("cosim.reports").joinpath("viewer")
-    return folder.joinpath("suite.js").read_text(encoding="utf-8"), folder.joinpath("suite.css").read_text(encoding="utf-8")
-
-
 def page_html(data: dict) -> str:
     """The interactive part as a piece of the page: mount point, style, data and script, inline."""
-    js, css = assets()
-    return (f'<div id="sp" class="sp"><noscript>The interactive table needs JavaScript; the tables below '
-            f"hold the suite's numbers.</noscript></div>\n<style>{css}</style>\n"
-            f'<script type="application/json" id="sp-data">{to_json(data)}</script>\n<script>{js}</script>')
+    return inline_app("sp", "suite", to_json(data), "The interactive table needs JavaScript; the tables "
+                      "below hold the suite's numbers.")
 
 
 def with_runs(blocks: list[tuple], page: bool) -> list[tuple]:

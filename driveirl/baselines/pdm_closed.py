@@ -58,28 +58,13 @@ from dataclasses import dataclass
 
 import numpy as np
 
-from driveirl.api import Agents, MapContext, PlannerInput, PlanResult, PlanStatus, Route, Trajectory
+from driveirl.api import Agents, MapContext, PlannerInput, PlanResult, PlanStatus, Route, Trajectory, as_config
 from driveirl.baselines.pdm_route import RouteTables, crossing_runs, route_tables
 from driveirl.baselines.pdm_scorer import EgoFrenet, Forecast, ScorerConfig, score_proposals
 from driveirl.baselines.pdm_tracker import TrackerConfig, simulate
 from driveirl.geometry import RouteProjector, box_corners, project_near, project_to_polyline, wrap_angle
 from driveirl.planning.crosswalk import CrosswalkConfig, blocked_crosswalks
 from driveirl.planning.prediction import PredictionConfig, with_stop_lines
-
-
-def as_config(cls, value, name: str):
-    """``value`` as a ``cls`` config: None (the defaults), an instance or a mapping of its fields;
-    TypeError naming the option and the unknown fields otherwise (as the DriveIRL planner's)."""
-    if value is None:
-        return cls()
-    if isinstance(value, cls):
-        return value
-    if not isinstance(value, dict):
-        raise TypeError(f"{name} must be a mapping of {cls.__name__} fields, got {type(value).__name__}")
-    unknown = sorted(set(value) - {f.name for f in dataclasses.fields(cls)})
-    if unknown:
-        raise TypeError(f"{name}: unknown {cls.__name__} fields {unknown}")
-    return cls(**value)
 
 
 @dataclass(frozen=True)

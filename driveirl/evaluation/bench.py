@@ -96,46 +96,46 @@ def bench_config(n_proposals: int, n_radii: int = 5) -> ProposalConfig:
 
 def run_bench(n_proposals: int = 150, n_agents: int = 40, iters: int = 200, warmup: int = 20,
               threads: int = 1, seed: int = 0, safety_filter: bool = True, planner: str = "driveirl") -> dict:
-    if planner != "driveirl":
-        return _run_other(planner, n_agents, iters, warmup, threads, seed)
+    """plan() timings of ``planner`` on the synthetic scene: DriveIRL with ``n_proposals``
+    proposals; another registered planner (``--planner``, e.g. pdm_closed) with its own
+    proposals, ``threads`` capping BLAS threads (the rule-based planners use numpy only)."""
     inp, map_, route = synthetic_scene(n_agents, seed)
     t_import = time.perf_counter()
-    from driveirl.planning.planner import DriveIRLPlanner
+    if planner == "driveirl":
+        from driveirl.planning.planner import DriveIRLPlanner
 
-    with warnings.catch_warnings():
-        warnings.simplefilter("ignore")
-        planner = DriveIRLPlanner(proposal_cfg=bench_config(n_proposals),
-                                  safety_filter=safety_filter, torch_threads=int(threads))
-    planner.reset(map_, route)
-    t_first = time.perf_counter()
-    planner.plan(inp)
-    first_ms = (time.perf_counter() - t_first) * 1e3
-    for _ in range(warmup):
-        planner.plan(inp)
-    totals, stages = [], {}
-    res = None
-    for _ in range(iters):
-        t0 = time.perf_counter()
-        res = planner.plan(inp)
-        totals.append((time.perf_counter() - t0) * 1e3)
-        for k, val in res.timing_ms.items():
-            stages.setdefault(k, []).append(val)
-    a = np.asarray(totals)
-    return {
+        with warnings.catch_warnings():
+            warnings.simplefilter("ignore")
+            built = DriveIRLPlanner(proposal_cfg=bench_config(n_proposals),
+                                    safety_filter=safety_filter, torch_threads=int(threads))
+    else:
+        from driveirl.planning.scoring import limit_blas_threads
+        from driveirl.registry import make_planner
+
+        limit_blas_threads(int(threads))
+        built = make_planner(planner)
+    built.reset(map_, route)
+    t_built = time.perf_counter()
+    first_ms, a, stages, res = _timed(built, inp, iters, warmup)
+    out = {"planner": planner} if planner != "driveirl" else {}
+    n_props = 0 if res.proposals_xy is None else int(len(res.proposals_xy))
+    out.update({
         "p50_ms": round(float(np.percentile(a, 50)), 3),
         "p99_ms": round(float(np.percentile(a, 99)), 3),
         "mean_ms": round(float(a.mean()), 3),
         "first_call_ms": round(first_ms, 3),
-        "import_and_build_s": round(t_first - t_import, 3),
-        "n_proposals": int(res.info["n_proposals"]),
-        "n_safe": int(res.info["n_safe"]),
+        "import_and_build_s": round(t_built - t_import, 3),
+        "n_proposals": int(res.info.get("n_proposals", n_props)),
+        "n_safe": int(res.info["n_safe"]) if "n_safe" in res.info
+        else int(np.sum(res.safe_mask)) if res.safe_mask is not None else n_props,
         "n_agents": int(n_agents),
         "iters": int(iters),
         "threads": int(threads),
-        "safety_filter": bool(safety_filter),
-        "untrained": bool(res.info["untrained"]),
-        "stages_p50_ms": {k: round(float(np.percentile(v, 50)), 3) for k, v in stages.items()},
-    }
+    })
+    if planner == "driveirl":
+        out.update(safety_filter=bool(safety_filter), untrained=bool(res.info["untrained"]))
+    out["stages_p50_ms"] = {k: round(float(np.percentile(v, 50)), 3) for k, v in stages.items()}
+    return out
 
 
 def _timed(planner, inp, iters: int, warmup: int):
@@ -153,37 +153,6 @@ def _timed(planner, inp, iters: int, warmup: int):
         for k, val in res.timing_ms.items():
             stages.setdefault(k, []).append(val)
     return first_ms, np.asarray(totals), stages, res
-
-
-def _run_other(name: str, n_agents: int, iters: int, warmup: int, threads: int, seed: int) -> dict:
-    """The same benchmark for another registered planner (``--planner``, e.g. pdm_closed) with
-    its own proposals; ``threads`` caps BLAS threads (the rule-based planners use numpy only)."""
-    inp, map_, route = synthetic_scene(n_agents, seed)
-    from driveirl.planning.scoring import limit_blas_threads
-
-    limit_blas_threads(int(threads))
-    t_import = time.perf_counter()
-    from driveirl.registry import make_planner
-
-    planner = make_planner(name)
-    planner.reset(map_, route)
-    t_built = time.perf_counter()
-    first_ms, a, stages, res = _timed(planner, inp, iters, warmup)
-    n_props = 0 if res.proposals_xy is None else int(len(res.proposals_xy))
-    return {
-        "planner": name,
-        "p50_ms": round(float(np.percentile(a, 50)), 3),
-        "p99_ms": round(float(np.percentile(a, 99)), 3),
-        "mean_ms": round(float(a.mean()), 3),
-        "first_call_ms": round(first_ms, 3),
-        "import_and_build_s": round(t_built - t_import, 3),
-        "n_proposals": n_props,
-        "n_safe": int(np.sum(res.safe_mask)) if res.safe_mask is not None else n_props,
-        "n_agents": int(n_agents),
-        "iters": int(iters),
-        "threads": int(threads),
-        "stages_p50_ms": {k: round(float(np.percentile(v, 50)), 3) for k, v in stages.items()},
-    }
 
 
 def main(args) -> int:

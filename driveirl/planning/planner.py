@@ -31,7 +31,6 @@ seed (deterministic); the planner then warns and sets ``info['untrained'] = True
 """
 from __future__ import annotations
 
-import dataclasses
 import time
 import warnings
 from pathlib import Path
@@ -39,7 +38,7 @@ from typing import Callable
 
 import numpy as np
 
-from driveirl.api import Agents, MapContext, PlannerConfigError, PlannerInput, PlanResult, PlanStatus, Route, Trajectory
+from driveirl.api import Agents, MapContext, PlannerConfigError, PlannerInput, PlanResult, PlanStatus, Route, Trajectory, as_config
 from driveirl.planning import scoring as _scoring
 from driveirl.planning.checkpoint import default_checkpoint_path, read_checkpoint
 from driveirl.planning.crosswalk import CrosswalkConfig, blocked_crosswalks, enters_blocked, route_crossings
@@ -76,22 +75,6 @@ def _narrow(safe: np.ndarray, ok: np.ndarray) -> int:
     n = int(safe.sum() - keep.sum())
     safe &= keep
     return n
-
-
-def as_config(cls, value, name: str):
-    """``value`` as a ``cls`` config: None (the defaults), an instance, or a mapping of its fields
-    (planner options read from JSON / YAML, e.g. ``{"safety_cfg": {"brake_decel": 3.5}}``);
-    ``TypeError`` naming the option and the unknown fields otherwise."""
-    if value is None:
-        return cls()
-    if isinstance(value, cls):
-        return value
-    if not isinstance(value, dict):
-        raise TypeError(f"{name} must be a mapping of {cls.__name__} fields, got {type(value).__name__}")
-    unknown = sorted(set(value) - {f.name for f in dataclasses.fields(cls)})
-    if unknown:
-        raise TypeError(f"{name}: unknown {cls.__name__} fields {unknown}")
-    return cls(**value)
 
 
 class DriveIRLPlanner:
