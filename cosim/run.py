@@ -97,7 +97,7 @@ def run_scenario(sc: Scenario, planner: str, options: dict, out_dir: Path, gui: 
     if sc.outputs.report:
         from cosim.reports.run_report import write_report  # matplotlib: only when a report is written
 
-        write_report(out_dir, record, out.log, expert_log, replay=sc.outputs.replay)
+        write_report(out_dir, record, out.log, expert_log, replay=sc.outputs.replay, figures=sc.outputs.figures)
     clock.mark("report")
     ms = np.asarray(out.plan_ms) if out.plan_ms else np.array([np.nan])
     (out_dir / "timing.json").write_text(json.dumps({

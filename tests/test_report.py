@@ -131,6 +131,19 @@ def test_no_proposals_no_expert_no_replay(tmp_path):
     assert _data_uris(page) == [paths["timeseries"].read_bytes(), paths["topdown"].read_bytes()]
 
 
+@pytest.mark.parametrize("replay", [False, True])
+def test_without_figures_no_png_and_no_figure_code(tmp_path, monkeypatch, replay):
+    """outputs.figures false (the suites' runs): the report is its tables (and the replay when
+    on); the figure module (matplotlib) is never loaded: importing it would fail here."""
+    monkeypatch.setitem(sys.modules, "cosim.reports.run_figures", None)
+    log = synthetic()
+    paths = R.write_report(tmp_path, record_of(log, None, [TAKEOVER]), log, None, replay=replay, figures=False)
+    assert sorted(paths) == ["html", "markdown"] and not list(tmp_path.glob("*.png"))
+    md, page = paths["markdown"].read_text(), paths["html"].read_text()
+    assert "![" not in md and not _data_uris(page) and "Verdicts and their criteria" in md
+    assert ("rv-data" in page) == replay
+
+
 def test_focus_step_order():
     log = synthetic()
     ttc = np.full(T, np.inf)

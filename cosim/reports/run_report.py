@@ -32,33 +32,36 @@ VIEWER_SLOT = "@@replay-viewer@@"  # a paragraph of the page that the viewer rep
 
 # ---- entry points -------------------------------------------------------------------------
 def write_report(out_dir: Path, record: dict, log: RunLog, expert: RunLog | None,
-                 replay: bool = True) -> dict[str, Path]:
+                 replay: bool = True, figures: bool = True) -> dict[str, Path]:
     """Write report.md, report.html and the two figures into ``out_dir``; returns their paths by
-    kind (the keys of FILES).
+    kind (the keys of FILES; without the figures when ``figures`` is False).
 
     ``record`` is the metrics.json content (missing keys are shown as '-'), ``log`` the run,
     ``expert`` the expert reference drive (drawn in blue; None leaves it out). ``replay=False``
     leaves the interactive replay (and its data) out of report.html, which then embeds the
-    figures instead.
+    figures instead. ``figures=False`` draws no figure (no matplotlib, most of a report's cost):
+    the report is its tables, and the replay when on (suites: the worst runs get full reports).
     """
-    from cosim.reports import run_figures  # matplotlib: loaded only to draw
-
     out_dir = Path(out_dir)
     out_dir.mkdir(parents=True, exist_ok=True)
     ttc, gap, sig = min_ttc(log)[0], lead_gap(log), comfort_signals(log)
     focus, why = focus_step(record, log, ttc)
-    top, shown = run_figures.topdown(log, expert, focus, why)
-    images = {"timeseries": run_figures.time_plot(record, log, expert, ttc, gap, sig), "topdown": top}
-    if shown is not None and shown != focus:
-        why += f"; proposals of t = {float(log.t[shown]):.1f} s"
+    images = {}
+    if figures:
+        from cosim.reports import run_figures  # matplotlib: loaded only to draw
+
+        top, shown = run_figures.topdown(log, expert, focus, why)
+        images = {"timeseries": run_figures.time_plot(record, log, expert, ttc, gap, sig), "topdown": top}
+        if shown is not None and shown != focus:
+            why += f"; proposals of t = {float(log.t[shown]):.1f} s"
     rows = criteria.criteria_rows(record, log, ttc, gap)
     paths = {}
     for kind, data in images.items():
         paths[kind] = out_dir / FILES[kind]
         paths[kind].write_bytes(data)
     paths["markdown"] = out_dir / FILES["markdown"]
-    paths["markdown"].write_text(markdown(_blocks(record, log, rows, focus, why, page=False, replay=replay), FILES))
-    page = html_page(_blocks(record, log, rows, focus, why, page=True, replay=replay), images, FILES)
+    paths["markdown"].write_text(markdown(_blocks(record, log, rows, focus, why, False, replay, figures), FILES))
+    page = html_page(_blocks(record, log, rows, focus, why, True, replay, figures), images, FILES)
     if replay:
         data = replay_data.build(record, log, expert, replay_data.net_shapes(log.network), ttc, gap, sig)
         page = page.replace(f"<p>{VIEWER_SLOT}</p>", viewer_html(data), 1)
@@ -91,7 +94,7 @@ def regenerate(run_dir: Path, replay: bool = True) -> dict[str, Path]:
         expert = RunLog.load(expert_path) if expert_path.is_file() else None
     except (OSError, ValueError, KeyError, AttributeError, TypeError, zipfile.BadZipFile) as err:
         raise ReportInputError(f"{path}: not what cosim run writes ({str(err).splitlines()[0]})") from None
-    return write_report(run_dir, record, log, expert, replay=replay)
+    return write_report(run_dir, record, log, expert, replay=replay)  # figures included
 
 
 # ---- the viewer ---------------------------------------------------------------------------
@@ -159,10 +162,10 @@ def _criteria_table(rows: list[criteria.Row], link: bool) -> tuple:
 
 
 def _blocks(record: dict, log: RunLog, rows: list[criteria.Row], focus: int, why: str, page: bool,
-            replay: bool) -> list[tuple]:
+            replay: bool, figures: bool = True) -> list[tuple]:
     """The report's content as blocks (cosim.reports.document): for report.md (``page`` False:
     the figures, times as text) or report.html (the replay when ``replay``, else the figures;
-    times link into the replay)."""
+    times link into the replay); no figures when ``figures`` is False."""
     link = page and replay
     t0 = float(log.t[0])
     out: list[tuple] = [("h1", replay_data.title(record)), ("links", [("HTML report", FILES["html"])])]
@@ -199,7 +202,7 @@ def _blocks(record: dict, log: RunLog, rows: list[criteria.Row], focus: int, why
                     [tuple(fmt(e.get(k)) for k in EVENT_COLUMNS) + (_event_times(e), _event_other(e)) for e in events]))
     else:
         out.append(("p", "none"))
-    if not link:
+    if not link and figures:
         out += [("h2", "Over time"),
                 ("img", "timeseries", "Speed, acceleration, jerk, lead gap and TTC; shaded: the SUMO expert drives "
                                       "(takeover recovery); dashed lines: takeovers; dotted: bounds."),

@@ -263,6 +263,8 @@ class Outputs(_Model):
     log: bool = True
     report: bool = Field(True, description="report.md and the self-contained report.html")
     replay: bool = Field(True, description="the interactive replay in report.html (the run's data embedded, a few hundred kB for a 30 s run)")
+    figures: bool = Field(True, description="report.md's still figures (timeseries.png, topdown.png; matplotlib, most of "
+                                            "a report's time): off, the report is its tables and the replay")
     expert_reference: bool = Field(True, description="also run the expert on the same seed for L2")
 
 

@@ -8,7 +8,7 @@ seed: 2026
 workers: 2
 run_timeout_s: 1800
 worst_reports: 5
-overrides: {outputs: {replay: false}}
+overrides: {outputs: {replay: false, figures: false}}  # per-run reports are their tables; the worst runs get full ones
 planners:
   - {name: driveirl}
   - {name: driveirl, label: driveirl_nofilter, options: {safety_filter: false}}

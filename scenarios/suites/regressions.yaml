@@ -9,7 +9,7 @@ seed: 3
 workers: 2
 run_timeout_s: 900
 worst_reports: 3
-overrides: {outputs: {replay: false}}
+overrides: {outputs: {replay: false, figures: false}}  # per-run reports are their tables; the worst runs get full ones
 planners:
   - {name: driveirl}
   - {name: idm}
