@@ -22,10 +22,9 @@ from pathlib import Path
 import numpy as np
 
 from driveirl.api import AgentKind
-from driveirl.runlog import MODE_EXPERT, MODE_PLANNER, PROPOSAL_T_S, RunLog
+from driveirl.runlog import MODE_EXPERT, MODE_PLANNER, PLAN_T_S, PROPOSAL_T_S, RunLog
 
 FORMATS = ("csv", "parquet")
-PLAN_POINT_S = 0.1  # [s] between logged plan points (cosim/closed_loop/runner.py logs 8 s at 0.1 s)
 MODES = {MODE_PLANNER: "planner", MODE_EXPERT: "expert"}
 KINDS = {int(k): k.name.lower() for k in AgentKind}
 
@@ -52,7 +51,7 @@ def tables(log: RunLog) -> dict[str, Table]:
         "yaw_rad": log.agents_yaw[k, i], "v_mps": log.agents_v[k, i], "a_mps2": log.agents_a[k, i],
         "length_m": log.agents_length[k, i], "width_m": log.agents_width[k, i]}
     k, j = np.nonzero(np.isfinite(log.plan_xy).all(-1))
-    out["plan"] = {"step": k, "t_s": log.t[k], "point": j, "dt_s": j * PLAN_POINT_S,
+    out["plan"] = {"step": k, "t_s": log.t[k], "point": j, "dt_s": j * PLAN_T_S,
                    "x_m": log.plan_xy[k, j, 0], "y_m": log.plan_xy[k, j, 1]}
     if len(log.proposal_step):
         r, p, j = np.nonzero(np.isfinite(log.proposals_xy).all(-1))

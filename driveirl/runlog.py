@@ -13,6 +13,7 @@ import numpy as np
 
 LOG_VERSION = 2  # bump when fields change meaning: cached logs of other versions are not reused
 # (fields added with a default are backward compatible: older files load with the default)
+PLAN_T_S = 0.1  # [s] time resolution of the logged plan (plan_xy: 8 s, 81 points)
 PROPOSAL_T_S = 1.0  # [s] time resolution of the logged proposals (0, 1, .. 8 s)
 
 # ego_mode values

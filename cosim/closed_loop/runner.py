@@ -42,7 +42,7 @@ from driveirl.api import EgoState, Planner, PlannerInput, PlanResult, Signal
 from driveirl.geometry import box_corners, interpolate_polyline
 from driveirl.registry import make_planner
 from driveirl.geometry import RouteProjector
-from driveirl.runlog import LOG_VERSION, MODE_EXPERT, MODE_PLANNER, PROPOSAL_T_S, RunLog
+from driveirl.runlog import LOG_VERSION, MODE_EXPERT, MODE_PLANNER, PLAN_T_S, PROPOSAL_T_S, RunLog
 
 EXPERT = "expert"
 PLAN_LOG_H = 81  # plan samples kept per planning step (8 s at 0.1 s)
@@ -247,7 +247,7 @@ def _append(rows, sim: SumoSim, ego: EgoState, agents, signals, offroad, route, 
     rows["sig_tls"].append([g.tls_id for g in signals] + [""] * pad)
     if plan is not None:
         tr = plan.trajectory
-        tq = tr.t[0] + 0.1 * np.arange(PLAN_LOG_H)
+        tq = tr.t[0] + PLAN_T_S * np.arange(PLAN_LOG_H)
         pxy = np.stack([np.interp(tq, tr.t, tr.x), np.interp(tq, tr.t, tr.y)], axis=1)
     else:
         pxy = np.full((PLAN_LOG_H, 2), np.nan)

@@ -20,7 +20,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from cosim.metrics import COMFORT_BOUNDS, TAILGATE_GAP_M, TTC_BOUND_S, TTC_HORIZON_S, comfort_signals, lead_gap, min_ttc
+from cosim.metrics import COMFORT_BOUNDS, TAILGATE_GAP_M, TTC_BOUND_S, TTC_HORIZON_S, _shared_steps, comfort_signals, lead_gap, min_ttc
 from driveirl.api import AgentKind
 from driveirl.geometry import arc_length, interpolate_polyline
 from driveirl.runlog import RunLog
@@ -172,9 +172,7 @@ def _expert(log: RunLog, expert: RunLog | None) -> dict | None:
     """The expert's box at the log's steps (matched by time, as the metrics do), null where it has none."""
     if expert is None or not math.isclose(float(log.dt), float(expert.dt), rel_tol=1e-6):
         return None
-    ka = np.round(np.asarray(log.t, float) / log.dt).astype(np.int64)
-    kb = np.round(np.asarray(expert.t, float) / expert.dt).astype(np.int64)
-    _, ia, ib = np.intersect1d(ka, kb, assume_unique=True, return_indices=True)
+    ia, ib = _shared_steps(log, expert)
     out = np.full((log.n_steps, 4), np.nan)
     out[ia] = np.column_stack([expert.ego_xy[ib], expert.ego_yaw[ib], expert.ego_v[ib]])
     return {"x": quantize(out[:, 0], POS_M), "y": quantize(out[:, 1], POS_M), "yaw": quantize(out[:, 2], YAW_RAD),

@@ -28,6 +28,7 @@ import numpy as np
 
 from cosim.reports.document import inline_app
 from cosim.reports.replay_data import quantize, step_at, to_json
+from cosim.reports.suite_summary import _reasons_of, _takeover_count, _takeovers_of
 from driveirl.runlog import MODE_PLANNER, RunLog
 
 COLUMNS = ("run_id", "family", "variant", "planner", "status", "error", "takeovers", "reasons", "collision",
@@ -57,36 +58,19 @@ def _finite(x, nd: int) -> float | None:
     return round(x, nd) if math.isfinite(x) else None
 
 
-def _takeovers(rec: dict) -> list[dict]:
-    return list(rec.get("takeovers") or (rec.get("metrics") or {}).get("takeovers") or [])
-
-
-def _reasons(rec: dict, m: dict) -> str:
-    """'ttc 2, gap 1': the run's takeovers per reason ('' without any)."""
-    r = m.get("takeover_reasons")
-    if r is None:
-        r = {}
-        for tk in _takeovers(rec):
-            r[tk.get("reason", "?")] = r.get(tk.get("reason", "?"), 0) + 1
-    return ", ".join(f"{k} {v}" for k, v in r.items() if v)
-
-
 def run_row(rec: dict, has_report: Callable[[str], bool]) -> list:
     """One run as a list in COLUMNS order: scores to 4 decimals, km to 3, wall time [s] to 1; None
     where missing (an error run without metrics has none); ``report`` is
     ``run_dir/report.html`` (relative to the suite folder) where ``has_report`` says it exists."""
     m = rec.get("metrics") if isinstance(rec.get("metrics"), dict) else None
     g = (lambda k, nd=4: _finite(m.get(k), nd)) if m else (lambda k, nd=4: None)  # noqa: E731
-    k = None
-    if m:
-        k = m.get("takeover_count")
-        k = int(k) if k is not None else len(_takeovers(rec))
+    k = _takeover_count(rec) if m else None
     auto = g("autonomous_distance_m", 1)
     run_dir = str(rec.get("run_dir") or "").rstrip("/")
     report = f"{run_dir}/report.html" if run_dir else None
     collision = m.get("collision") if m else None
     return [rec.get("run_id"), rec.get("family"), rec.get("variant"), rec.get("planner"), rec.get("status"),
-            rec.get("error") or None, k, _reasons(rec, m) if m else None,
+            rec.get("error") or None, k, ", ".join(f"{r} {n}" for r, n in _reasons_of(rec).items()) if m else None,
             None if collision is None else bool(collision), g("safety"), g("comfort"), g("progress"),
             g("nuplan_score"), g("l2_yaw_m"), g("min_ttc_s", 2), None if auto is None else round(auto / 1000, 3),
             _finite(rec.get("wall_s"), 1), report if report and has_report(report) else None]
@@ -129,7 +113,7 @@ def planner_trace(rec: dict, log: RunLog) -> dict:
     xy = np.asarray(log.ego_xy, float)
     mode = np.asarray(log.ego_mode)[idx] != MODE_PLANNER
     tks = []
-    for tk in _takeovers(rec):
+    for tk in _takeovers_of(rec):
         if tk.get("t_s") is None or log.n_steps == 0:
             continue
         i = step_at(log, float(tk["t_s"]))

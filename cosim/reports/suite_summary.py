@@ -296,6 +296,7 @@ def summarize(records: list[dict], suite: dict | None = None, worst_n: int | Non
         per_reason[p] = {name: _reason_group(g["takeover_reasons"].get(name, 0), g["takeovers"], g["autonomous_km"])
                          for name in seen_reasons}
         worst[p] = _worst(by_p[p], worst_n)
+    ranked = ranking(per_planner)
     errors = [{"run_id": r["run_id"], "planner": r.get("planner"), "family": r.get("family"),
                "variant": r.get("variant"), "error": r.get("error") or "unknown error"}
               for r in recs if not _is_ok(r)]
@@ -311,12 +312,12 @@ def summarize(records: list[dict], suite: dict | None = None, worst_n: int | Non
                    "error_runs": sum(not _is_ok(r) for r in recs), "planners": planners, "families": families,
                    "reasons": seen_reasons},
         "planners": per_planner,
-        "ranking": ranking(per_planner),
+        "ranking": ranked,
         "families": per_family,
         "reasons": per_reason,
         "worst_runs": worst,
         "errors": errors,
-        "paired": compare_all(recs, ranking(per_planner)),
+        "paired": compare_all(recs, ranked),
     }
     return _round(summary)
 

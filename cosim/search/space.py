@@ -37,8 +37,8 @@ class Param:
 
     @property
     def width(self) -> float:
-        """The span a distance is normalised by (1 for a choice: a mismatch is distance 1)."""
-        return 1.0 if self.categorical else self.high - self.low
+        """The span a float's distance is normalised by [its unit]."""
+        return self.high - self.low
 
     def bounds_text(self) -> str:
         if self.categorical:
@@ -75,18 +75,6 @@ class Space:
         for p in self.params:
             v = x[p.name]
             out[p.name] = copy.deepcopy(p.options[int(v)]) if p.categorical else round(float(v), DECIMALS)
-        return out
-
-    def coordinates(self, values: dict) -> dict:
-        """Scenario values -> normalised coordinates: (v - low) / width for a float (0 for a zero
-        width), the option index for a choice."""
-        out = {}
-        for p in self.params:
-            v = values[p.name]
-            if p.categorical:
-                out[p.name] = float(option_index(p, v))
-            else:
-                out[p.name] = (float(v) - p.low) / p.width if p.width > 0 else 0.0
         return out
 
 

@@ -173,8 +173,9 @@ class PDMClosedPlanner:
                               yaw=wrap_angle(ref["yaw"][best]), v=ref["v"][best].copy(), a=ref["a"][best].copy())
             status, chosen = PlanStatus.NOMINAL, best
         timing["total"] = (time.perf_counter() - t_start) * 1e3
+        safe = sc.multiplier > 0  # the multiplicative terms (a property: computed once here)
         info: dict[str, object] = {
-            "n_proposals": int(scores.size), "n_safe": int((sc.multiplier > 0).sum()), "n_agents": int(fc.yaw.size),
+            "n_proposals": int(scores.size), "n_safe": int(safe.sum()), "n_agents": int(fc.yaw.size),
             "n_obstacles": int(obst["v"].shape[0]), "best_score": float(scores[best]),
             "chosen_offset_m": float(self.offset[best]), "chosen_speed_fraction": float(self.fraction[best]),
             "emergency_brake": bool(brake),
@@ -183,7 +184,7 @@ class PDMClosedPlanner:
             "simulated_xy": sim.xy,
         }
         return PlanResult(trajectory=traj, status=status, proposals_xy=ref["xy"][:, :T + 1].copy(),
-                          safe_mask=sc.multiplier > 0, scores=scores, chosen=chosen, timing_ms=timing, info=info)
+                          safe_mask=safe, scores=scores, chosen=chosen, timing_ms=timing, info=info)
 
     # -------------------------------------------------------------------------- stages
     def _window(self, s0: float) -> dict:
@@ -200,7 +201,7 @@ class PDMClosedPlanner:
         seg = np.hypot(*np.moveaxis(np.diff(paths, axis=1), -1, 0))  # (O, K - 1)
         s_o = s[0] + np.concatenate([np.zeros((offs.size, 1)), np.cumsum(np.maximum(seg, 1e-6), 1)], 1)
         coarse = np.unique(np.concatenate([np.arange(0, s.size, 4), [s.size - 1]]))
-        return dict(s=s, xy=xy, h=h, n=n, kappa=tb.kappa[sl], env=tb.envelope[sl], limit=tb.limit[sl],
+        return dict(s=s, xy=xy, h=h, kappa=tb.kappa[sl], env=tb.envelope[sl], limit=tb.limit[sl],
                     left=tb.left[sl], right=tb.right[sl], half=tb.lane_half[sl], junction=tb.junction[sl],
                     s_o=s_o, cs=s[coarse], cxy=xy[coarse], end_c=float(min(s[-1], s0 + self.ahead_m - 30.0)),
                     at_route_end=i1 >= tb.s.size)
@@ -239,11 +240,10 @@ class PDMClosedPlanner:
         fc = Forecast(xy=xy0[:, None] + (v[:, None] * t)[..., None] * u[:, None], yaw=yaw, v=v,
                       half_length=0.5 * length, half_width=0.5 * width)
         # IDM obstacles: the road users plus standing boxes (stop lines, crosswalks in use)
-        gates = [with_stop_lines(Agents.empty(0), map_, ego, self._stop_cfg)] if map_.signals else []
         g_xy, g_yaw = [], []
-        for a in gates:
-            g_xy += list(a.xy)
-            g_yaw += list(a.yaw)
+        if map_.signals:
+            lines = with_stop_lines(Agents.empty(0), map_, ego, self._stop_cfg)
+            g_xy, g_yaw = list(lines.xy), list(lines.yaw)
         for s_entry in self._blocked_entries(inp, map_, route, s0, w):
             c = np.array([np.interp(s_entry + 0.5 * cfg.gate_box_m[0], w["s"], w["xy"][:, k]) for k in (0, 1)])
             g_xy.append(c)

@@ -97,9 +97,7 @@ def corridor(map_: MapContext, route: Route, default_lane_width_m: float = 3.2, 
             left[m] = w2 + _side_width(map_, lane, "left")
             right[m] = w2 + _side_width(map_, lane, "right")
     d = 0.5 * default_lane_width_m
-    half = np.where(np.isfinite(_fill(half)), _fill(half), d)
-    left = np.where(np.isfinite(_fill(left)), _fill(left), d)
-    right = np.where(np.isfinite(_fill(right)), _fill(right), d)
+    half, left, right = (np.where(np.isfinite(f), f, d) for f in map(_fill, (half, left, right)))
     left, right = np.maximum(left, half), np.maximum(right, half)
     left, right = left + junction * junction_margin_m, right + junction * junction_margin_m
     return left, right, half, junction
