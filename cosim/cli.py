@@ -219,6 +219,9 @@ def build_parser() -> argparse.ArgumentParser:
     from cosim.search.cli import add_search_parser
 
     add_search_parser(sub)
+    from cosim.highway_cf import add_highway_cf_parser
+
+    add_highway_cf_parser(sub)
     return p
 
 

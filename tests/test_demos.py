@@ -144,7 +144,7 @@ def test_windows_need_past_future_and_expert_mode():
     assert d.expert.t[-1] - d.expert.t[0] == pytest.approx(10.0)
     assert d.expert.x[0] == pytest.approx(d.scene.ego.x)
     with pytest.raises(ValueError):
-        windows(log, ngsim_map(), source="bogus")
+        windows(log, ngsim_map(), source="")
 
 
 def test_scene_at_round_trip():

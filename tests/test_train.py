@@ -447,3 +447,32 @@ def test_warm_start_loads_the_checkpoint_and_checks_its_configs(tmp_path):
         "planner": "driveirl", "options": {"checkpoint": str(ck)}}}), log=lambda *a: None)[0]
         if j.get("rollout")] for ck in (base.out, moved)]
     assert outs[0] and outs[0] == outs[1]
+
+
+def test_sources_of_any_name_by_kind(tmp_path):
+    """A pairs source other than the vendored NGSIM names its file; its jobs read those pairs
+    and keep their own source name (shards and per-source counts apart from ngsim's)."""
+    from driveirl.learning.cache import build_jobs
+    from driveirl.learning.data.ngsim import load_pairs, save_pairs
+
+    f = tmp_path / "c.yaml"
+    for body, match in (("sources: {hw: {}}\n", r"sources.hw': 'kind' must be one of sumo_expert, pairs"),
+                        ("sources: {hw: {kind: pairs}}\n", r"sources.hw': a pairs source needs 'path'"),
+                        ("sources: {hw: 3}\n", r"sources.hw': expected a mapping"),
+                        ("sources: [ngsim]\n", r"field 'sources': expected a mapping")):
+        f.write_text(body)
+        with pytest.raises(ConfigError, match=match):
+            TrainConfig.load(f)
+    pairs = sorted(load_pairs(), key=lambda p: p.pair_id)[:4]
+    npz = save_pairs(pairs, tmp_path / "hw" / "pairs.npz")
+    f.write_text(f"sources: {{hw: {{kind: pairs, path: {npz.parent}}}}}\nlabel_filter_sources: [hw]\n")
+    assert TrainConfig.load(f).label_filter_sources == ("hw",)
+    base = _tiny(tmp_path, "src")
+    jobs, prov = build_jobs(TrainConfig(**{**base.__dict__, "sources": {
+        "ngsim": {"stride_s": 4.0, "max_pairs": 4},
+        "hw": {"kind": "pairs", "path": str(npz.parent), "stride_s": 4.0}}}), log=lambda *a: None)
+    by_src = {s: [j for j in jobs if j["source"] == s] for s in ("ngsim", "hw")}
+    assert [j["pair_id"] for j in by_src["hw"]] == [p.pair_id for p in pairs]
+    assert [j["data_sha"] for j in by_src["hw"]] == [j["data_sha"] for j in by_src["ngsim"]]  # the same data
+    assert not {j["out"] for j in by_src["hw"]} & {j["out"] for j in by_src["ngsim"]}  # kept apart
+    assert prov["hw"]["path"] == str(npz.parent) and len(prov["hw"]["pairs"]) == 4

@@ -48,6 +48,9 @@ LANE_WIDTH_M = 3.7  # [m] a US freeway lane
 ROUTE_BEHIND_M = 50.0  # [m] route before the follower's start
 ROUTE_AHEAD_M = 400.0  # [m] route beyond the leader's last position (plans reach ~8 s ahead)
 LANE_ID = "ngsim_lane"
+# [m/s] bands of the human follower's mean speed for the stratified figures: congestion, the
+# Strip's 35 mph, arterials up to 50 mph, the freeway
+SPEED_BANDS_MPS = (0.0, 10.0, 16.0, 22.0, math.inf)
 REFERENCE_EXTEND_S = 10.0  # [s] the oracle's reference beyond the pair's end (past any plan horizon)
 
 
@@ -67,6 +70,7 @@ class PairResult:
     # [m] mean over samples of (real follower x - simulated follower x) = simulated net gap - real
     # net gap: > 0 when the simulated follower stays behind the human (lags), < 0 when it is ahead
     mean_lag_m: float = float("nan")
+    real_mean_speed_mps: float = float("nan")  # [m/s] the human follower's mean speed (its speed band)
     # time series (not in the JSON): simulated follower front x [m, data frame] and speed [m/s]
     x_sim: np.ndarray | None = None
     v_sim: np.ndarray | None = None
@@ -170,6 +174,7 @@ def replay_pair(pair: Pair, planner, speed_limit_mps: float = SPEED_LIMIT_MPS,
         first_collision_t_s=float(hit[0] * DT_S) if hit.size else None,
         real_min_gap_m=float(pair.net_gap.min()), mean_plan_ms=float(np.mean(plan_ms)) if plan_ms else 0.0,
         statuses=statuses, mean_lag_m=float(np.mean(pair.x_follower - x_front)),
+        real_mean_speed_mps=float(np.mean(pair.v_follower)),
         x_sim=x_front if keep_series else None, v_sim=v_sim if keep_series else None,
         ego_states=tuple(states) if keep_states else None)
 
@@ -246,6 +251,7 @@ def replay_idm_batch(pairs: list[Pair], planner, speed_limit_mps: float = SPEED_
             first_collision_t_s=float(hit[0] * DT_S) if hit.size else None,
             real_min_gap_m=float(q.net_gap.min()), mean_plan_ms=None,
             statuses={"nominal": q.n - 1}, mean_lag_m=float(np.mean(q.x_follower - xs)),
+            real_mean_speed_mps=float(np.mean(q.v_follower)),
             x_sim=xs.copy(), v_sim=vs.copy()))
     return out
 
@@ -287,6 +293,21 @@ def evaluate(pairs: list[Pair], planner_name: str = "idm", options: dict | None 
     return summarize(results, planner_name, options, time.perf_counter() - wall0)
 
 
+def speed_bands(results: list[PairResult]) -> list[dict]:
+    """The headline figures per speed band of the human follower's mean speed
+    (:data:`SPEED_BANDS_MPS`, lower bound inclusive); empty bands are left out."""
+    out = []
+    for lo, hi in zip(SPEED_BANDS_MPS[:-1], SPEED_BANDS_MPS[1:]):
+        rs = [r for r in results if lo <= r.real_mean_speed_mps < hi]
+        if rs:
+            out.append({"band_mps": [lo, hi if math.isfinite(hi) else None], "n_pairs": len(rs),
+                        "spacing_rmse_mean_m": float(np.mean([r.spacing_rmse_m for r in rs])),
+                        "speed_rmse_mean_mps": float(np.mean([r.speed_rmse_mps for r in rs])),
+                        "collision_free_frac": float(np.mean([r.collision_free for r in rs])),
+                        "lag_mean_m": float(np.mean([r.mean_lag_m for r in rs]))})
+    return out
+
+
 def summarize(results: list[PairResult], planner_name: str, options: dict | None, wall_s: float) -> dict:
     n = len(results)
     mean = (lambda xs: float(np.mean(xs)) if n else float("nan"))
@@ -303,6 +324,7 @@ def summarize(results: list[PairResult], planner_name: str, options: dict | None
         "mean_plan_ms": (mean([r.mean_plan_ms for r in results])
                          if n and all(r.mean_plan_ms is not None for r in results) else None),
         "vectorised": bool(n) and all(r.mean_plan_ms is None for r in results),
+        "speed_bands": speed_bands(results),
         "wall_s": round(wall_s, 2),
         "protocol": ("closed-loop replay at 10 Hz behind the recorded leader; the ego follows its "
                      "plan exactly (state at t+0.1 s), no vehicle model; RMSE over every sample"),
@@ -319,6 +341,11 @@ def format_summary(s: dict) -> str:
              f"  mean lag            {s['lag_mean_m']:+.3f} m  (simulated minus real net gap; > 0: behind the human)",
              ("  plan time mean      (vectorised IDM path)" if s["mean_plan_ms"] is None
               else f"  plan time mean      {s['mean_plan_ms']:.3f} ms") + f"   wall {s['wall_s']:.1f} s"]
+    for b in s.get("speed_bands", []):
+        hi = "+" if b["band_mps"][1] is None else f"-{b['band_mps'][1]:g}"
+        lines.append(f"  human {b['band_mps'][0]:g}{hi} m/s  {b['n_pairs']:3d} pairs: spacing RMSE "
+                     f"{b['spacing_rmse_mean_m']:.3f} m, speed RMSE {b['speed_rmse_mean_mps']:.3f} m/s, "
+                     f"lag {b['lag_mean_m']:+.2f} m, collision-free {b['collision_free_frac'] * 100:.0f} %")
     return "\n".join(lines)
 
 

@@ -15,7 +15,7 @@ import torch
 
 from driveirl.learning.augment import (AUG_NOISE, ROLLOUT_DRAW, accel_rng, perturb_accel, perturb_ego,
                                        rollout_scenes, scenario_hash)
-from driveirl.learning.config import TrainConfig, config_dict
+from driveirl.learning.config import TrainConfig, config_dict, source_kind
 from driveirl.learning.data.split import split_of
 from driveirl.learning.labels import window_sample
 from driveirl.planning.features import FEATURE_NAMES, FeatureConfig
@@ -31,7 +31,7 @@ def _load_source_log(job):
     from driveirl.learning.data.mapio import load_map
     from driveirl.runlog import RunLog
 
-    if job["kind"] == "log":
+    if job["kind"] == "log":  # a `cosim record` log; else a car-following pair
         return RunLog.load(job["path"]), load_map(job["map"]), set(job.get("junctions") or []) or None
     from driveirl.learning.data.ngsim import load_pairs
 
@@ -168,7 +168,8 @@ def build_jobs(cfg: TrainConfig, log=print) -> tuple[list[dict], dict]:
         scfg = dict(scfg or {})
         stride = float(scfg.get("stride_s", cfg.stride_s))
         src_jobs = []
-        if source == "sumo_expert":
+        kind = source_kind(source, scfg)
+        if kind == "sumo_expert":
             d = Path(scfg.get("dir", "results/cache/demos/sumo_expert"))
             index_p = d / "index.json"
             if not index_p.exists():
@@ -189,9 +190,12 @@ def build_jobs(cfg: TrainConfig, log=print) -> tuple[list[dict], dict]:
                                  "junctions": junctions.get(net), "source": source,
                                  "scenario_id": run["run_id"], "data_sha": sha,
                                  "n_windows": int(run.get("windows", -1)), "stride_s": stride})
-        elif source == "ngsim":
+        else:  # pairs
             from driveirl.learning.data.ngsim import load_pairs
 
+            if scfg.get("path") and not Path(scfg["path"]).exists():
+                raise FileNotFoundError(f"{scfg['path']} not found: create the pairs first (the synthetic "
+                                        f"highway set: `cosim highway-cf --out {scfg['path']}`)")
             pairs = load_pairs(scfg.get("path"))
             if scfg.get("max_pairs"):
                 pairs = sorted(pairs, key=lambda p: p.pair_id)[: int(scfg["max_pairs"])]
@@ -204,11 +208,9 @@ def build_jobs(cfg: TrainConfig, log=print) -> tuple[list[dict], dict]:
                 sha = h.hexdigest()
                 prov[source]["pairs"][p.pair_id] = sha
                 n_w = len(window_starts(ngsim_log(p), stride))
-                src_jobs.append({"kind": "ngsim", "path": scfg.get("path"), "pair_id": p.pair_id,
+                src_jobs.append({"kind": "pair", "path": scfg.get("path"), "pair_id": p.pair_id,
                                  "source": source, "scenario_id": p.pair_id, "data_sha": sha,
                                  "n_windows": n_w, "stride_s": stride})
-        else:
-            raise ValueError(f"unknown source {source!r} (sumo_expert | ngsim)")
         cap = scfg.get("max_windows", cfg.max_windows_per_source)
         if cap is not None:  # keep evenly spaced logs until the cap
             total = sum(max(j["n_windows"], 0) for j in src_jobs)

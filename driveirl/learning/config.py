@@ -38,12 +38,34 @@ class ConfigError(ValueError):
     """A bad training config; the message is one line naming the file and field."""
 
 
+SOURCE_KINDS = ("sumo_expert", "pairs")
+_DEFAULT_KIND = {"sumo_expert": "sumo_expert", "ngsim": "pairs"}
+
+
+def source_kind(name: str, scfg: dict | None) -> str:
+    """The kind of a configured source: its ``kind`` option, else 'sumo_expert' for the source
+    named so and 'pairs' for 'ngsim' (the vendored NGSIM I-80 pairs unless ``path`` is given).
+    Another name needs ``kind``, and a ``pairs`` source other than 'ngsim' needs ``path``
+    (a pairs.npz or its folder, e.g. `cosim highway-cf`'s output). ValueError when not so."""
+    if scfg is not None and not isinstance(scfg, dict):
+        raise ValueError(f"expected a mapping of options or null, got {scfg!r}")
+    scfg = scfg or {}
+    kind = scfg.get("kind", _DEFAULT_KIND.get(name))
+    if kind not in SOURCE_KINDS:
+        raise ValueError(f"'kind' must be one of {', '.join(SOURCE_KINDS)}, got {kind!r}")
+    if kind == "pairs" and name != "ngsim" and not scfg.get("path"):
+        raise ValueError("a pairs source needs 'path' (a pairs.npz or the folder holding it)")
+    return kind
+
+
 @dataclass(frozen=True)
 class TrainConfig:
     name: str = "driveirl"
     seed: int = 0
     split_seed: int = 0
-    sources: dict = field(default_factory=dict)  # 'sumo_expert': {...}, 'ngsim': {...}
+    # name -> options: 'sumo_expert': {dir, ..}, 'ngsim': {..}, or any name with a 'kind'
+    # (sumo_expert: a `cosim record` folder; pairs: a car-following pairs file, see source_kind)
+    sources: dict = field(default_factory=dict)
     stride_s: float = 0.5  # [s] window stride (a source may override)
     proposals: dict = field(default_factory=dict)  # ProposalConfig overrides
     features: dict = field(default_factory=dict)  # FeatureConfig overrides
@@ -130,11 +152,20 @@ class TrainConfig:
         for key, allowed in LABEL_CHOICES.items():
             if key in d and d[key] not in allowed:
                 raise ConfigError(f"{path}: field '{key}': expected one of {list(allowed)}, got {d[key]!r}")
+        sources = d.get("sources") or {}
+        if not isinstance(sources, dict):
+            raise ConfigError(f"{path}: field 'sources': expected a mapping of source name -> options, got {sources!r}")
+        for name, scfg in sources.items():
+            try:
+                source_kind(name, scfg)
+            except ValueError as err:
+                raise ConfigError(f"{path}: field 'sources.{name}': {err}") from None
         v = d.get("label_filter_sources")
         if v is not None:
-            if not isinstance(v, (list, tuple)) or not v or any(x not in ("sumo_expert", "ngsim") for x in v):
+            names = sorted(set(sources) | set(_DEFAULT_KIND))
+            if not isinstance(v, (list, tuple)) or not v or any(x not in names for x in v):
                 raise ConfigError(f"{path}: field 'label_filter_sources': expected a list of sources "
-                                  f"(sumo_expert, ngsim) or null, got {v!r}")
+                                  f"({', '.join(names)}) or null, got {v!r}")
             d["label_filter_sources"] = tuple(v)
         v = d.get("rollout_aug")
         specs = v if isinstance(v, list) and v else [v]

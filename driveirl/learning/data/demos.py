@@ -48,7 +48,6 @@ from driveirl.api import (AgentKind, Agents, EgoState, Lane, MapContext, Planner
 from driveirl.geometry import interpolate_polyline, wrap_angle
 from driveirl.runlog import MODE_EXPERT, RunLog
 
-SOURCES = ("sumo_expert", "ngsim")
 TAGS = ("straight", "right", "left", "stopped", "slow", "intersection", "close", "asv")
 
 HISTORY_S = 1.0  # [s] past given to the planner
@@ -265,8 +264,8 @@ def windows(log: RunLog, ctx: MapContext, stride_s: float = 0.5, source: str = "
             history_s: float = HISTORY_S, future_s: float = FUTURE_S,
             expert_only: bool = True, starts: list[int] | None = None) -> list[Demonstration]:
     """Every admissible window of the log as a Demonstration (see ``window_starts``)."""
-    if source not in SOURCES:
-        raise ValueError(f"source must be one of {SOURCES}, got {source!r}")
+    if not isinstance(source, str) or not source:
+        raise ValueError(f"source must be a non-empty name, got {source!r}")
     ks = starts if starts is not None else window_starts(log, stride_s, history_s, future_s,
                                                          expert_only)
     if not ks:

@@ -21,7 +21,9 @@ from __future__ import annotations
 
 import csv
 import hashlib
+import io
 import re
+import zipfile
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -35,6 +37,8 @@ NPZ_NAME = "pairs.npz"
 # per-sample columns of a pair, with the factor that converts the original units to SI
 COLUMNS = ("t", "x_follower", "v_follower", "a_follower", "x_leader", "v_leader", "a_leader", "leader_length")
 _TO_SI_FROM_FT = {"t": 1.0, **{c: FT_M for c in COLUMNS[1:]}}
+FLOAT32_COLUMNS = COLUMNS[1:]  # stored as float32; t stays float64 (the 10 Hz time stamps)
+_ZIP_DATE = (1980, 1, 1, 0, 0, 0)
 
 
 @dataclass(frozen=True, eq=False)
@@ -201,3 +205,37 @@ def select_split(pairs, split: str = "all", seed: int = 0, val_frac: float = 0.2
     if split == "val":
         return val
     raise ValueError(f"split must be all, train, val or one of {', '.join(IRL_SPLITS)}, not '{split}'")
+
+
+def _write_npz(path: Path, arrays: dict[str, np.ndarray]) -> None:
+    """Like np.savez_compressed, but with fixed zip metadata so the bytes are reproducible."""
+    tmp = path.with_suffix(".tmp")
+    with zipfile.ZipFile(tmp, "w", compression=zipfile.ZIP_DEFLATED, compresslevel=9) as zf:
+        for name, arr in arrays.items():
+            buf = io.BytesIO()
+            np.lib.format.write_array(buf, np.ascontiguousarray(arr), allow_pickle=False)
+            info = zipfile.ZipInfo(name + ".npy", date_time=_ZIP_DATE)
+            info.compress_type = zipfile.ZIP_DEFLATED
+            info.external_attr = 0o644 << 16
+            zf.writestr(info, buf.getvalue(), compresslevel=9)
+    tmp.replace(path)
+
+
+def save_pairs(pairs: list[Pair], path: str | Path) -> Path:
+    """Write ``pairs`` as one ``pairs.npz`` that :func:`load_pairs` reads (samples concatenated
+    with ``offsets``; columns but ``t`` in float32), byte-for-byte deterministic."""
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    offsets = np.zeros(len(pairs) + 1, np.int64)
+    offsets[1:] = np.cumsum([p.n for p in pairs])
+    arrays: dict[str, np.ndarray] = {
+        "pair_id": np.array([p.pair_id for p in pairs], dtype="U"),
+        "source": np.array([p.source for p in pairs], dtype="U"),
+        "lane": np.array([p.lane for p in pairs], np.int16),
+        "offsets": offsets,
+        "t": np.concatenate([p.t for p in pairs]).astype(np.float64),
+    }
+    for c in FLOAT32_COLUMNS:
+        arrays[c] = np.concatenate([getattr(p, c) for p in pairs]).astype(np.float32)
+    _write_npz(path, arrays)
+    return path

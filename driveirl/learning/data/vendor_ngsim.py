@@ -10,49 +10,18 @@ from __future__ import annotations
 
 import argparse
 import csv
-import io
 import sys
-import zipfile
 from pathlib import Path
 
-import numpy as np
-
-from driveirl.learning.data.ngsim import COLUMNS, NPZ_NAME, VENDORED_DIR, load_pairs
+from driveirl.learning.data.ngsim import NPZ_NAME, VENDORED_DIR, load_pairs, save_pairs
 
 DEFAULT_SRC = Path(__file__).resolve().parents[3].parent / "shared" / "data" / "ngsim_i80"
-FLOAT32_COLUMNS = COLUMNS[1:]  # t stays float64 (the raw 10 Hz time stamps)
-_ZIP_DATE = (1980, 1, 1, 0, 0, 0)
-
-
-def _write_npz(path: Path, arrays: dict[str, np.ndarray]) -> None:
-    """Like np.savez_compressed, but with fixed zip metadata so the bytes are reproducible."""
-    tmp = path.with_suffix(".tmp")
-    with zipfile.ZipFile(tmp, "w", compression=zipfile.ZIP_DEFLATED, compresslevel=9) as zf:
-        for name, arr in arrays.items():
-            buf = io.BytesIO()
-            np.lib.format.write_array(buf, np.ascontiguousarray(arr), allow_pickle=False)
-            info = zipfile.ZipInfo(name + ".npy", date_time=_ZIP_DATE)
-            info.compress_type = zipfile.ZIP_DEFLATED
-            info.external_attr = 0o644 << 16
-            zf.writestr(info, buf.getvalue(), compresslevel=9)
-    tmp.replace(path)
 
 
 def vendor(src: Path, dst: Path) -> list:
     pairs = load_pairs(src)  # the shared format: feet converted to SI on load
     dst.mkdir(parents=True, exist_ok=True)
-    offsets = np.zeros(len(pairs) + 1, np.int64)
-    offsets[1:] = np.cumsum([p.n for p in pairs])
-    arrays: dict[str, np.ndarray] = {
-        "pair_id": np.array([p.pair_id for p in pairs], dtype="U"),
-        "source": np.array([p.source for p in pairs], dtype="U"),
-        "lane": np.array([p.lane for p in pairs], np.int16),
-        "offsets": offsets,
-        "t": np.concatenate([p.t for p in pairs]).astype(np.float64),
-    }
-    for c in FLOAT32_COLUMNS:
-        arrays[c] = np.concatenate([getattr(p, c) for p in pairs]).astype(np.float32)
-    _write_npz(dst / NPZ_NAME, arrays)
+    save_pairs(pairs, dst / NPZ_NAME)
 
     fields = ["pair_id", "period", "follower_id", "leader_id", "lane", "t_start_s", "t_end_s",
               "duration_s", "n_points", "mean_speed_mps", "min_net_gap_m", "mean_net_gap_m",
