@@ -363,6 +363,8 @@ def test_loop_routes_build_without_lane_change(strip, meta):
         assert abs(route.centerline[0][1] - route.centerline[-1][1]) < 1.0
         assert abs(route.centerline[0][0] + route.centerline[-1][0]) < 0.5  # mirrored lane 3
         assert route.speed_limit.min() == pytest.approx(5.6)
+        # each lane's own limit: below 15.6 m/s only on the turnaround and its two junction lanes
+        assert (route.speed_limit < BLVD_SPEED - 1e-6).sum() * 0.5 < 60.0  # [m] of 0.5 m vertex spacing
         # from the middle lane the turnaround cannot be reached without a lane change
         with pytest.raises(RouteError, match="does not connect"):
             build_route(net_map, edges, 2)

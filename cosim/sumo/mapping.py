@@ -138,8 +138,10 @@ def build_route(net_map: NetMap, edges: list[str], start_lane: int, step_m: floa
     s_raw = arc_length(poly)
     dense = resample(poly, step_m)
     s = arc_length(dense)
-    # speed limit of the raw vertex at or before each dense vertex
-    k = np.clip(np.searchsorted(s_raw, s, side="right") - 1, 0, len(lim) - 1)
+    # speed limit of the lane a dense vertex lies on: the lane of the raw vertex that ends its
+    # segment (a lane's first vertex is dropped where it repeats the previous lane's last, so
+    # "at or before" gave a straight two-vertex lane the previous lane's limit over its whole length)
+    k = np.clip(np.searchsorted(s_raw, s, side="left"), 0, len(lim) - 1)
     return Route(lane_ids=tuple(chain), centerline=dense, s=s, speed_limit=lim[k])
 
 
