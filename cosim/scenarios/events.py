@@ -208,6 +208,24 @@ def _side_lane(tc, side: str) -> int:
     return lane + {"ego": 0, "left": 1, "right": -1}[side]
 
 
+def _ego_lane_on(tc, edge: str) -> int | None:
+    """Index on ``edge`` of the ego's lane or of its straight successor ahead (lane indices
+    shift where a lane is added on the right, e.g. an acceleration lane); None when the ego's
+    lane does not lead onto ``edge`` within a few lanes."""
+    lane = tc.vehicle.getLaneID(EGO_ID)
+    for _ in range(4):
+        if not lane:
+            return None
+        if tc.lane.getEdgeID(lane) == edge:
+            return int(lane.rsplit("_", 1)[1])
+        links = tc.lane.getLinks(lane)
+        ahead = [lk for lk in links if lk[6] == "s"] or links
+        if not ahead:
+            return None
+        lane = ahead[0][0]
+    return None
+
+
 class CutInAction(_Action):
     spec: CutIn
 
@@ -228,6 +246,15 @@ class CutInAction(_Action):
     def _v(self, ego: EgoState) -> float:
         return max(0.0, ego.v + self.spec.rel_speed_mps)
 
+    def _follow_ego_lane(self) -> bool:
+        """Aim at the ego's lane as indexed on the cutter's edge; True when the index changed."""
+        edge = self.tc.vehicle.getRoadID(self.actor)
+        lane = None if edge.startswith(":") else _ego_lane_on(self.tc, edge)
+        if lane is None or lane == self.lane:
+            return False
+        self.lane = lane
+        return True
+
     def step(self, t: float, ego: EgoState) -> None:
         sp, tc = self.spec, self.tc
         tc.vehicle.setSpeed(self.actor, self._v(ego))
@@ -238,9 +265,12 @@ class CutInAction(_Action):
             if due or t > self.t0 + 4 * sp.approach_s + 5:
                 lane_w = tc.lane.getWidth(tc.vehicle.getLaneID(self.actor))
                 tc.vehicle.setMaxSpeedLat(self.actor, lane_w / sp.lateral_duration_s)
+                self._follow_ego_lane()
                 tc.vehicle.changeLane(self.actor, self.lane, sp.lateral_duration_s + sp.hold_s)
                 self.set_phase("cutting", t, gap_at_start_m=gap)
         elif self.phase == "cutting":
+            if self._follow_ego_lane():  # the indices shifted on a new edge: aim at the ego's lane there
+                tc.vehicle.changeLane(self.actor, self.lane, sp.lateral_duration_s + sp.hold_s)
             lat = abs(tc.vehicle.getLateralLanePosition(self.actor))
             if tc.vehicle.getLaneIndex(self.actor) == self.lane and lat < 0.2:
                 self.set_phase("holding", t, gap_in_lane_m=gap_ahead(tc, self.actor, ego))
