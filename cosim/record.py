@@ -8,12 +8,14 @@ parameters, and saves every run's ``RunLog`` under the dataset folder (default
     logs/<run_id>.npz      the RunLog of one run (run_id = scenario_id = the split key)
     map_<network>.npz      the network's MapContext (driveirl.learning.data.mapio), so that training
                            rebuilds scenes without SUMO
-    index.json             runs (id, family, seed, density, route, events, steps, end reason,
-                           window count, tag counts, log sha256), totals, config
+    index.json             runs (id, family, network, seed, density, route, events, steps, end
+                           reason, window count, tag counts, log sha256), totals, config
 
-Configs live in ``scenarios/record/`` (``record_default.yaml``, ``record_tiny.yaml``). A config
-holds the base scenario (traffic mix, network, durations) and a list of families whose values
-may be distributions (cosim/scenarios/variation.py); run i of a family draws its variation from ``numpy.random.default_rng([config seed, family index, i])``,
+Configs live in ``scenarios/record/`` (``record_default.yaml``, ``record_tiny.yaml`` on the strip;
+``record_freeway.yaml``, ``record_freeway_tiny.yaml`` on the freeway). A config holds the base
+scenario (traffic mix, network, durations) and a list of families whose values (ego, events,
+extra flows, density, duration) may be distributions (cosim/scenarios/variation.py); run i of a
+family draws its variation from ``numpy.random.default_rng([config seed, family index, i])``,
 so the output is deterministic per seed and independent of the number of workers. Runs are
 spread over ``--workers`` spawn processes (libsumo: one SUMO per process). A run whose log and
 spec hash already exist is reused (resumable).
@@ -85,7 +87,7 @@ def run_specs(cfg: dict) -> list[dict]:
             if "duration_s" in fam:
                 sc["duration_s"] = float(resolve(fam["duration_s"], rng))
             flows = [dict(f) for f in sc.get("traffic", {}).get("flows", [])]
-            flows += [dict(f) for f in fam.get("extra_flows", [])]
+            flows += [dict(f) for f in resolve(fam.get("extra_flows", []), rng)]
             for f in flows:
                 f["vehs_per_hour"] = round(max(float(f["vehs_per_hour"]) * density, 1.0), 1)
             traffic = dict(sc.get("traffic", {}))
@@ -167,7 +169,7 @@ def record_one(args) -> dict:
                  "log_sha256": hashlib.sha256(log_path.read_bytes()).hexdigest()}
     ks = window_starts(log, stride_s)
     tags = window_tags(log, ctx, ks, set(_intersections(files.meta)))
-    entry = dict(entry, stride_s=stride_s, windows=len(ks), tags=tag_counts(tags))
+    entry = dict(entry, network=sc.network, stride_s=stride_s, windows=len(ks), tags=tag_counts(tags))
     meta_path.write_text(json.dumps(entry, indent=1, sort_keys=True))
     return entry
 

@@ -32,7 +32,7 @@ ego: {route: main, start_lane: 1}
     (BASE + "events: [{trigger: {type: after, event: x}, action: {type: stop}}]\n", "field 'events.0.trigger.event'"),
     (BASE + "events: [{action: {type: cut_in, gap_m: {uniform: [9, 3]}}}]\n", "field 'events.0.action.gap_m.uniform'"),
     (BASE.replace("route: main", "route: nowhere"), "unknown route 'nowhere'"),
-    (BASE.replace("network: straight", "network: nosuch"), "field 'network': unknown network 'nosuch' (expected one of straight, strip"),
+    (BASE.replace("network: straight", "network: nosuch"), "field 'network': unknown network 'nosuch' (expected one of freeway, straight, strip"),
     (BASE.replace("network: straight", "network: ../networks/straight"), "field 'network': unknown network '../networks/straight'"),
     (BASE.replace("start_lane: 1", "start_lane: 7"), "has no lane 7"),
     ("name: [unclosed\n", "not valid YAML"),

@@ -112,7 +112,7 @@ def _programs(xml):
 # cosim.sumo.networks
 # ------------------------------------------------------------------------------------------
 def test_networks_module_lists_and_finds_files(strip, straight):
-    assert {"strip", "straight"} <= set(networks.list_networks())
+    assert {"strip", "straight", "freeway"} <= set(networks.list_networks())
     assert networks.netconvert_binary().is_file()
     assert strip.net.name == "strip.net.xml" and strip.net.is_file()
     assert strip.additional is not None and strip.additional.name == "strip.add.xml"
@@ -162,7 +162,7 @@ def _net_signature(root):
     return edges, junctions, tls, conns
 
 
-@pytest.mark.parametrize("name", ["strip", "straight"])
+@pytest.mark.parametrize("name", ["strip", "straight", "freeway"])
 def test_rebuild_from_sources_matches_committed_net(name, tmp_path):
     out = networks.build(name, output=tmp_path / f"{name}.net.xml")
     assert out.is_file()

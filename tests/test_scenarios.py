@@ -14,7 +14,8 @@ from cosim.scenarios.variation import VariationError, distributions, resolve, va
 
 FAMILIES = sorted(Path("scenarios").glob("*.yaml"))
 EXPECTED = {"cut_in", "hard_brake", "stop_and_go", "start_from_stop", "pickup_dropoff", "pedestrian_crossing",
-            "turn_right", "turn_left", "dense_traffic", "strip_route"}
+            "turn_right", "turn_left", "dense_traffic", "strip_route", "highway_cut_in", "highway_merge",
+            "highway_queue_tail"}
 
 
 def test_the_library_has_every_family():

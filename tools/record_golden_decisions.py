@@ -9,6 +9,10 @@ inputs and checks that today's planner still makes them.
 
 Rerun only for a deliberate behaviour change, in its own commit with its evidence:
     python tools/record_golden_decisions.py
+
+A new scenario family is added to the golden set without touching the recorded ones (their
+inputs and decisions stay as they are):
+    python tools/record_golden_decisions.py --add highway_cut_in highway_merge
 """
 from __future__ import annotations
 
@@ -58,9 +62,21 @@ def main(argv=None) -> int:
     p.add_argument("--duration", type=float, default=40.0, help="[s] simulate at most this long per run (default 40)")
     p.add_argument("--variants", type=int, default=2, help="variants per family (default 2)")
     p.add_argument("--out", type=Path, default=OUT)
+    p.add_argument("--add", nargs="+", metavar="FAMILY", help="record only these families (scenarios/FAMILY.yaml) "
+                   "and append them to the existing golden file, whose sequences and decisions are kept")
     a = p.parse_args(argv)
+    paths = sorted((ROOT / "scenarios").glob("*.yaml"))
+    old = None
+    if a.add:
+        old = golden.load(a.out)
+        have = {s["name"].split("/")[0] for s in old["sequences"]}
+        missing = [f for f in a.add if not (ROOT / "scenarios" / f"{f}.yaml").is_file()]
+        if missing or set(a.add) & have:
+            p.error(f"--add: no scenarios/{missing[0]}.yaml" if missing else
+                    f"--add: {sorted(set(a.add) & have)[0]} is in the golden set already (rerun without --add)")
+        paths = [ROOT / "scenarios" / f"{f}.yaml" for f in sorted(a.add)]
     sequences = []
-    for path in sorted((ROOT / "scenarios").glob("*.yaml")):
+    for path in paths:
         for v in range(a.variants):
             sc = load_scenario(path, variant=v)
             sc = sc.model_copy(update={"duration_s": min(sc.duration_s, a.duration)})
@@ -72,7 +88,13 @@ def main(argv=None) -> int:
     results = {}
     for cfg, (name, options) in CONFIGS.items():
         results[cfg] = [golden.decisions(lambda: make_planner(name, options), golden.decode(s)) for s in sequences]
-    golden.save(a.out, sequences, {k: {"planner": n, "options": o} for k, (n, o) in CONFIGS.items()}, results)
+    planners = {k: {"planner": n, "options": o} for k, (n, o) in CONFIGS.items()}
+    if old is not None:
+        if old["planners"] != planners:
+            p.error("--add: the golden file's planner configurations differ from CONFIGS (rerun without --add)")
+        sequences = old["sequences"] + sequences
+        results = {k: old["results"][k] + results[k] for k in CONFIGS}
+    golden.save(a.out, sequences, planners, results)
     n = sum(len(s["inputs"]) for s in sequences)
     print(f"{a.out.relative_to(ROOT)}: {n} inputs in {len(sequences)} sequences, "
           f"{a.out.stat().st_size / 1e6:.1f} MB")
