@@ -11,6 +11,7 @@ metrics and the reports. The only package that imports SUMO (libsumo, traci, sum
   networks;
 - ``metrics`` (with ``route_metrics``, its route projections in bounded memory): the paper's and
   nuPlan's metrics as pure functions of a run log;
+- ``segments``: the segment L2 (nuPlan's 15 s closed-loop segments, each from the expert's state);
 - ``attribution``: who drove at each safety event (the planner or the takeover recovery) and
   the road user it involved;
 - ``reports``: the per-run and suite reports (Markdown and self-contained HTML).

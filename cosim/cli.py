@@ -64,7 +64,18 @@ def _cmd_run(args) -> int:
         options["safety_filter"] = False
     out_dir = Path(args.out) if args.out else (Path(sc.outputs.dir) if sc.outputs.dir else default_out_dir(sc, planner))
     check_writable_dir(out_dir, "--out" if args.out else "the run folder")
-    record = run_scenario(sc, planner, options, out_dir, gui=args.gui, progress=ProgressLine())
+    segments = None
+    if args.segments or any(v is not None for v in (args.segment_length, args.segment_spacing, args.max_segments)):
+        from cosim.segments import SegmentError, SegmentOptions, segment_starts
+
+        given = {"length_s": args.segment_length, "spacing_s": args.segment_spacing,
+                 "max_segments": args.max_segments}
+        segments = SegmentOptions(**{k: v for k, v in given.items() if v is not None})
+        try:
+            segment_starts(sc.duration_s, segments)
+        except SegmentError as err:
+            raise UsageError(f"--segments: {err}") from None
+    record = run_scenario(sc, planner, options, out_dir, gui=args.gui, progress=ProgressLine(), segments=segments)
     print(summary_table(record))
     print(f"wrote {out_dir}")
     return 0
@@ -179,6 +190,14 @@ def build_parser() -> argparse.ArgumentParser:
     r.add_argument("--out", help="output folder (default results/runs/<scenario>/<timestamp>_<planner>_seed<N>)")
     r.add_argument("--gui", action="store_true", help="show the run in sumo-gui (socket TraCI)")
     r.add_argument("--no-replay", action="store_true", help="skip the report's interactive replay (the page without its map and plots)")
+    r.add_argument("--segments", action="store_true",
+                   help="also the segment L2 (nuPlan's 15 s closed-loop segments from the expert's states): "
+                        "segments.json, the figure printed (docs/metrics.md)")
+    r.add_argument("--segment-length", type=float, metavar="S", help="segment length [s] (default 15; implies --segments)")
+    r.add_argument("--segment-spacing", type=float, metavar="S",
+                   help="between segment starts [s] (default 15; implies --segments)")
+    r.add_argument("--max-segments", type=int, metavar="N",
+                   help="at most N segments, evenly spread over the run (default all; implies --segments)")
     r.set_defaults(func=_cmd_run)
     rc = sub.add_parser("record", help="record SUMO-expert demonstrations (scenarios/record/*.yaml)")
     rc.add_argument("config", help="record config YAML, e.g. scenarios/record/record_default.yaml")

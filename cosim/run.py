@@ -4,6 +4,8 @@ Writes into the run folder:
   metrics.json   the paper's metrics and the resolved scenario and versions (deterministic)
   timing.json    planner wall times and run wall time (not deterministic, kept apart)
   log.npz        the per-step RunLog (ego, plan, nearby agents); expert_log.npz beside it
+  segments.json  with ``segments``: the segment L2 and each segment's figures (cosim/segments.py;
+                 deterministic; their runs' SUMO files under segments/)
   report.md, report.html, timeseries.png, topdown.png   the per-run report (cosim/reports/run_report.py)
   INCOMPLETE     present only while the run is being made: a folder that still has it was
                  interrupted or failed, and its files are not a finished run
@@ -26,11 +28,13 @@ from cosim.attribution import safety_events
 from cosim.metrics import compute_metrics
 from cosim.closed_loop.runner import EXPERT, RunOutput, expert_reference, simulate
 from cosim.scenarios.schema import Scenario
+from cosim.segments import SegmentOptions, segment_l2, segment_starts
 from driveirl.registry import make_planner
 
 INCOMPLETE = "INCOMPLETE"
 SUMMARY_KEYS = ("safety", "comfort", "progress", "l2_yaw_m", "collision", "tailgate", "min_ttc_s",
                 "nuplan_score", "distance_m", "autonomous_distance_m", "takeover_count")
+SEGMENT_KEYS = ("segment_l2_yaw_m", "segment_l2_m", "segments", "scored_segments", "segment_takeovers")
 
 
 def versions() -> dict:
@@ -60,11 +64,15 @@ def _checkpoint_info(info: dict) -> dict:
 
 def run_scenario(sc: Scenario, planner: str, options: dict, out_dir: Path, gui: bool = False,
                  expert_cache: Path | None = Path("results/cache/expert"),
-                 progress: Callable[[float, float, int], None] | None = None) -> dict:
+                 progress: Callable[[float, float, int], None] | None = None,
+                 segments: SegmentOptions | None = None) -> dict:
     """Run, score against the expert, write the run folder; returns the metrics dict. The
     planner is made first, so a bad one fails before any file or simulation. ``progress``: see
-    :func:`cosim.closed_loop.runner.simulate` (:class:`ProgressLine` prints it)."""
+    :func:`cosim.closed_loop.runner.simulate` (:class:`ProgressLine` prints it). ``segments``:
+    also the segment L2 (segments.json; its headline figures, SEGMENT_KEYS, in the record)."""
     clock = _Phases()
+    if segments is not None:
+        segment_starts(sc.duration_s, segments)  # SegmentError before any work
     built = make_planner(planner, options) if planner != EXPERT else None
     clock.mark("ready")  # imports done and the planner built
     out_dir.mkdir(parents=True, exist_ok=True)
@@ -89,6 +97,14 @@ def run_scenario(sc: Scenario, planner: str, options: dict, out_dir: Path, gui: 
         "planner_info": out.planner_info, **_checkpoint_info(out.planner_info),
         "resolved_scenario": sc.model_dump(mode="json"), "versions": versions(),
     }
+    seg_wall = {}
+    if segments is not None:
+        seg = segment_l2(sc, planner, options, segments, expert=out.log if planner == EXPERT else expert_log,
+                         run_dir=out_dir / "segments", expert_cache=expert_cache)
+        seg_wall = {"segments_wall_s": seg.pop("wall_s"), "segment_wall_s": seg.pop("segment_wall_s")}
+        (out_dir / "segments.json").write_text(json.dumps(seg, indent=2) + "\n")
+        record.update({k: seg[k] for k in SEGMENT_KEYS})
+        clock.mark("segments")
     (out_dir / "metrics.json").write_text(json.dumps(record, indent=2, sort_keys=False) + "\n")
     clock.mark("metrics")
     if sc.outputs.log:
@@ -104,7 +120,7 @@ def run_scenario(sc: Scenario, planner: str, options: dict, out_dir: Path, gui: 
         "wall_s": round(out.wall_s, 3), "plan_calls": len(out.plan_ms),
         "plan_p50_ms": float(np.nanpercentile(ms, 50)), "plan_p99_ms": float(np.nanpercentile(ms, 99)),
         "plan_max_ms": float(np.nanmax(ms)), "sim_s": round(out.log.n_steps * sc.step_s, 3),
-        "phases_s": clock.phases,
+        "phases_s": clock.phases, **seg_wall,
     }, indent=2) + "\n")
     marker.unlink()
     return record
@@ -154,7 +170,7 @@ def takeover_summary(takeovers: list[dict], metrics: dict) -> dict:
 
 def summary_table(record: dict) -> str:
     rows = [("scenario", record["scenario"]), ("planner", record["planner"]), ("seed", record["seed"])]
-    rows += [(k, record.get(k)) for k in SUMMARY_KEYS]
+    rows += [(k, record.get(k)) for k in SUMMARY_KEYS + tuple(k for k in SEGMENT_KEYS if k in record)]
     rows += [("end", record.get("end_reason"))]
     w = max(len(k) for k, _ in rows)
     return "\n".join(f"{k:<{w}}  {fmt(v)}" for k, v in rows)

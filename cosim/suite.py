@@ -45,6 +45,7 @@ import yaml
 from pydantic import ValidationError
 
 from cosim.scenarios.schema import ScenarioError, Suite, deep_merge, format_validation_error, load_scenario
+from cosim.segments import SUITE_MAX_SEGMENTS, SegmentError, SegmentOptions, segment_starts
 from driveirl.registry import PlannerLoadError, make_planner
 from driveirl.yamlfile import read_yaml
 
@@ -76,8 +77,10 @@ def load_suite(path: str | Path) -> tuple[Suite, list[Path]]:
         if found is None:
             raise SuiteError(f"{path}: field 'families.{i}.scenario': no file {fam.scenario}")
         try:  # fail now, not in run 417
-            load_scenario(found, _merge(suite.overrides, fam.overrides))
-        except ScenarioError as err:
+            sc = load_scenario(found, _merge(suite.overrides, fam.overrides))
+            if suite.segments:
+                segment_starts(sc.duration_s, SUITE_SEGMENTS)
+        except (ScenarioError, SegmentError) as err:
             raise SuiteError(f"{path}: field 'families.{i}': {err}") from None
         files.append(found.resolve())
     for i, p in enumerate(suite.planners):  # an unknown planner or option: one line now, not an error per run
@@ -101,11 +104,15 @@ def run_id(family: str, variant: int, planner: str) -> str:
     return f"{family}/{variant:03d}/{planner}"
 
 
+# a suite's segment L2: at most SUITE_MAX_SEGMENTS per run; the expert row scores its own run
+SUITE_SEGMENTS = SegmentOptions(simulate_expert=False, max_segments=SUITE_MAX_SEGMENTS)
+
+
 def make_tasks(suite: Suite, files: list[Path], out: Path) -> tuple[list[dict], list[dict]]:
     """(expert reference tasks, run tasks), both in a fixed order."""
     experts, runs = [], []
     common = dict(suite_seed=suite.seed, suite_dir=str(out.resolve()), cwd=os.getcwd(),
-                  keep_logs=suite.keep_logs)
+                  keep_logs=suite.keep_logs, segments=suite.segments)
     for fam, path in zip(suite.families, files):
         overrides = _merge(suite.overrides, fam.overrides)
         for v in range(fam.variants):
@@ -176,7 +183,8 @@ def _run_task(task: dict) -> dict:
         outputs = {"report": False} if task["keep_logs"] else {"report": False, "log": False}
         sc = sc.model_copy(update={"outputs": sc.outputs.model_copy(update=outputs)})
         rec = run_scenario(sc, task["planner_name"], dict(task["planner_options"]),
-                           Path(task["suite_dir"]) / task["run_dir"], expert_cache=cache)
+                           Path(task["suite_dir"]) / task["run_dir"], expert_cache=cache,
+                           segments=SUITE_SEGMENTS if task.get("segments") else None)
         metrics = {k: v for k, v in rec.items() if k not in METRIC_KEYS_DROPPED and not isinstance(v, (list, dict))}
         metrics["takeover_reasons"] = rec.get("takeover_reasons", {})
         crashes = [t for t in rec.get("takeovers", []) if t["reason"] == "planner_error"]

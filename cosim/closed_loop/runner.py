@@ -76,13 +76,17 @@ def _signal_state(c: str) -> str:
 def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = None,
              run_dir: Path | None = None, gui: bool = False, socket: bool = False,
              reference: RunLog | None = None, built: Planner | None = None,
-             progress: Callable[[float, float, int], None] | None = None) -> RunOutput:
+             progress: Callable[[float, float, int], None] | None = None,
+             engage_s: float = 0.0, stop_s: float | None = None) -> RunOutput:
     """Run ``sc`` once in closed loop and return its log. No files besides SUMO's own.
     ``reference``: the expert run, handed to planners that take one (``set_reference``: the
     expert-projection oracle). ``built``: the planner already made from ``planner_name`` and
     ``planner_options`` (``cosim run`` makes it before anything else, so a bad one fails first).
     ``progress(t_s, duration_s, takeovers)`` is called after every step (simulated time since
-    the ego entered [s], the scenario's duration [s], takeovers so far)."""
+    the ego entered [s], the scenario's duration [s], takeovers so far). ``engage_s`` [s]: SUMO's
+    expert drives the ego until then (the world is the expert run's), the planner from then on, as
+    after a takeover's recovery; ``stop_s`` [s]: the run ends there (a closed-loop segment,
+    cosim/segments.py)."""
     wall0 = time.perf_counter()
     files = network_files(sc.network)
     net_map = load_net_map(str(files.net))
@@ -101,13 +105,16 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
 
     dt = sc.step_s
     n_steps = int(round(sc.duration_s / dt))
+    if stop_s is not None:
+        n_steps = min(n_steps, int(round(stop_s / dt)))
+    engage_k = int(round(engage_s / dt)) if external else 0
     replan_every = int(round(sc.planner.replan_s / dt))
     ctx = net_map.context
     with SumoSim(sc, files.net, [files.additional] if files.additional else [], demand, run_dir, gui=gui,
                  lane_index=ctx.lane_index, socket=socket) as sim:
         while sim.time < sc.warmup_s - 1e-9:
             sim.step()
-        sim.add_ego(edges, sc.ego.start_lane, sc.ego.start_pos_m, sc.ego.speed_mps, external)
+        sim.add_ego(edges, sc.ego.start_lane, sc.ego.start_pos_m, sc.ego.speed_mps, external and engage_k == 0)
         sur = sim.read()
         c = front_to_centre(sur.ego_front_xy, sur.ego_yaw, sc.ego.length_m)
         ego = EgoState(t=0.0, x=float(c[0]), y=float(c[1]), yaw=sur.ego_yaw, v=sur.ego_speed, a=0.0,
@@ -125,7 +132,8 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
         info: dict = {}
         teleports = 0
         takeovers: list[dict] = []
-        expert_until_k = -1  # the expert drives (takeover recovery) up to this step, then the planner again
+        # the expert drives (before engage_s, a takeover's recovery) up to this step, then the planner again
+        expert_until_k = engage_k if engage_k > 0 else -1
         recovery_steps = int(round(sc.takeover.recovery_s / dt))
         next_plan_k = 0
         dist = dist_at_takeover = 0.0
@@ -151,6 +159,8 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
             offroad = outside_distance(box_corners(np.array([ego.x, ego.y]), np.array(ego.yaw), ego.length, ego.width),
                                        drivable)
             driving = external and k >= expert_until_k
+            if k < engage_k and (engage_k - k) % replan_every == 0:  # the planner's history, as if it had planned
+                hist.append((ego, sur.agents))
             if external and k == expert_until_k:  # recovery over: re-engage
                 sim.take_from_expert()
                 monitor.reset()

@@ -205,6 +205,7 @@ def _group(recs: list[dict]) -> dict:
     rec = sum(bool(m.get("recovery_collision")) for m in ms)  # SUMO's expert in a takeover recovery: apart
     tail = sum(bool(m.get("tailgate")) for m in ms)
     l2 = [m.get("l2_yaw_m") for m in ms if m.get("l2_yaw_m") is not None]
+    seg = [m.get("segment_l2_yaw_m") for m in ms if m.get("segment_l2_yaw_m") is not None]
     out = {
         "runs": len(recs), "ok_runs": len(ok), "error_runs": len(recs) - len(ok),
         "sim_h": math.fsum(_num(r.get("sim_s")) for r in ok) / 3600.0,
@@ -218,6 +219,7 @@ def _group(recs: list[dict]) -> dict:
         "tailgates": tail, "tailgate_rate": _share(tail, len(ok)),
         **{f"mean_{s}": _mean([m.get(s) for m in ms]) for s in SCORES},
         "mean_l2_yaw_m": _mean(l2), "l2_yaw_runs": len(l2),
+        "mean_segment_l2_yaw_m": _mean(seg), "segment_l2_yaw_runs": len(seg),
     }
     return out
 

@@ -351,6 +351,8 @@ class Suite(_Model):
     run_timeout_s: float = Field(900.0, gt=0.0, description="[s] wall time of one run")
     keep_logs: bool = Field(True, description="keep each run's log.npz (the worst runs' reports are drawn from them)")
     worst_reports: int = Field(5, ge=0, description="full reports (with replay) for this many worst runs per planner")
+    segments: bool = Field(False, description="also each run's segment L2 (cosim/segments.py: 15 s closed-loop "
+                                              "segments every 15 s, each from the expert's state; at most 4 a run); costs more runs")
 
     @model_validator(mode="after")
     def _unique(self):

@@ -19,8 +19,9 @@ evaluates the same planner on the same suite; the expert references are shared t
 Columns (the paper's): Safety, Comfort, Progress (means of the per-run category scores),
 L2 with yaw [m] (mean over runs of the run's average L2 + 2.5 |yaw error| to the expert run),
 Collision and Tailgate (fraction of runs), plus takeovers per 100 km (95 % Poisson interval)
-and the nuPlan score; trained rows add val NLL / top-1 and the open-loop test L2 with yaw of the
-chosen candidate. ``kind: per_tag`` tables report the open-loop test L2 with yaw per scenario
+and the nuPlan score, and, where the suite says ``segments: true``, the segment L2 with yaw
+(mean over runs of nuPlan's 15 s segment L2, docs/metrics.md); trained rows add val NLL /
+top-1 and the open-loop test L2 with yaw of the chosen candidate. ``kind: per_tag`` tables report the open-loop test L2 with yaw per scenario
 tag; ``kind: trajectory_set`` the appendix A.1 check (expert, its projection, the model).
 
 Outputs: ``results/experiments/NAME/table.json`` and ``table.md``, and
@@ -46,6 +47,7 @@ EXPERIMENTS_DIR = Path(__file__).resolve().parent / "experiments"
 RESULTS = Path("results/experiments")
 TABLES_MD = Path("results/paper_tables.md")
 COLUMNS = ("Safety", "Comfort", "Progress", "L2 (w/ yaw) [m]", "Collision", "Tailgate")
+SEGMENT_L2 = "Segment L2 (w/ yaw) [m]"  # nuPlan's 15 s segments from the expert's states (suites with segments: true)
 KINDS = ("closed_loop", "per_tag", "trajectory_set")
 TAG_COLUMNS = ("all", "straight", "right", "left", "stopped", "slow", "intersection", "close", "asv")
 
@@ -234,11 +236,13 @@ def _planner_block(summary: dict) -> dict:
     g = summary["planners"]["row"]
     v = lambda x: x.get("value") if isinstance(x, dict) else x
     return {"Safety": g["mean_safety"], "Comfort": g["mean_comfort"], "Progress": g["mean_progress"],
-            "L2 (w/ yaw) [m]": g["mean_l2_yaw_m"], "Collision": v(g["collision_rate"]),
+            "L2 (w/ yaw) [m]": g["mean_l2_yaw_m"], SEGMENT_L2: g.get("mean_segment_l2_yaw_m"),
+            "Collision": v(g["collision_rate"]),
             "Tailgate": v(g["tailgate_rate"]), "takeovers": g["takeovers"], "autonomous_km": g["autonomous_km"],
             "takeovers_per_100km": g["takeovers_per_100km"], "nuplan": g["mean_nuplan_score"],
             "runs": g["runs"], "error_runs": g["error_runs"], "takeover_reasons": g["takeover_reasons"],
-            "families": {f: {"L2 (w/ yaw) [m]": fg["mean_l2_yaw_m"], "takeovers": fg["takeovers"],
+            "families": {f: {"L2 (w/ yaw) [m]": fg["mean_l2_yaw_m"], SEGMENT_L2: fg.get("mean_segment_l2_yaw_m"),
+                             "takeovers": fg["takeovers"],
                              "Safety": fg["mean_safety"]} for f, fg in summary["families"]["row"].items()}}
 
 
@@ -367,6 +371,10 @@ def render_table(t: dict) -> str:
     lines = [f"### {t['title']}", ""]
     if t["kind"] == "closed_loop":
         head = ["row", *COLUMNS, "takeovers / 100 km [95% CI]", "takeovers", "nuPlan"]
+        segs = bool((t.get("suite_spec") or {}).get("segments")) or any(
+            r["metrics"].get(SEGMENT_L2) is not None for r in t["rows"])
+        if segs:
+            head.append(SEGMENT_L2)
         has_train = any("train" in r for r in t["rows"])
         if has_train:
             head += ["val NLL", "val top-1", "open-loop L2 yaw [m]"]
@@ -377,6 +385,8 @@ def render_table(t: dict) -> str:
             m = r["metrics"]
             cells = [r["label"], *[_f(m[c]) for c in COLUMNS], _rate(m["takeovers_per_100km"]), str(m["takeovers"]),
                      _f(m["nuplan"])]
+            if segs:
+                cells.append(_f(m.get(SEGMENT_L2)))
             if has_train:
                 tr = r.get("train") or {}
                 cells += [_f(tr.get("val_nll")), _f(tr.get("val_top1")), _f((tr.get("test") or {}).get("ol_l2_yaw"))]

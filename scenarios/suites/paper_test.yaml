@@ -7,6 +7,7 @@ seed: 4242
 workers: 2
 run_timeout_s: 1800
 worst_reports: 3
+segments: true                  # each run's segment L2 too, at most 4 segments a run (the table's segment L2 column; docs/metrics.md)
 overrides: {outputs: {replay: false}}
 planners:
   - {name: driveirl}
