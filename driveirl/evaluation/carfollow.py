@@ -194,6 +194,8 @@ def replay_idm_batch(pairs: list[Pair], planner, speed_limit_mps: float = SPEED_
     braking), v' = max(0, v + acc dt), s' = s + (v + v') dt / 2, with the same leader test
     (on the lane, centre ahead of the ego's centre and within ``lookahead_m``) and the free-road
     term when there is none. The reported acceleration is the plan's a at t + 0.1 s."""
+    from driveirl.baselines.idm import idm_accel
+
     p = planner.p
     dt = DT_S
     m = len(pairs)
@@ -209,14 +211,11 @@ def replay_idm_batch(pairs: list[Pair], planner, speed_limit_mps: float = SPEED_
 
     xl, vl, ll = pad("x_leader"), np.maximum(pad("v_leader"), 0.0), pad("leader_length")
     v0 = p.target_speed_mps if p.target_speed_mps is not None else speed_limit_mps
-    sq_ab = math.sqrt(p.accel_mps2 * p.decel_mps2)
 
     def accel(v, gap, v_lead):
         has = np.isfinite(gap)
-        g = np.where(has, gap, 1.0)
-        s_star = p.min_gap_m + np.maximum(0.0, v * p.headway_s + v * (v - v_lead) / (2.0 * sq_ab))
-        free = 1.0 - (v / max(v0, 0.1)) ** p.delta
-        acc = np.where(has, p.accel_mps2 * (free - (s_star / np.maximum(g, 0.1)) ** 2), p.accel_mps2 * free)
+        free = p.accel_mps2 * (1.0 - (v / max(v0, 0.1)) ** p.delta)
+        acc = np.where(has, idm_accel(v, v0, np.where(has, gap, 1.0), v - v_lead, p), free)
         acc = np.maximum(acc, -8.0)
         return np.where((v <= 0.0) & (acc < 0.0), 0.0, acc)
 
