@@ -161,7 +161,7 @@ def test_label_filter_config_validation(tmp_path):
     assert {k: v for k, v in s.__dict__.items() if k not in ("name", "rollout_aug", "out")} == \
         {k: v for k, v in d.__dict__.items() if k not in ("name", "rollout_aug", "out")}
     f = TrainConfig.load("driveirl/learning/configs/train_finetune.yaml")  # the shipped model: round 1's
-    assert f.out == "driveirl/checkpoints/driveirl_default.pt"  # data, from the session-4 model
+    assert f.out == "driveirl/checkpoints/driveirl_strip.pt"  # data, from the session-4 model
     assert f.init_checkpoint == d.out and f.rollout_aug == s.rollout_aug
     assert (f.epochs, f.t0_epochs, f.lr, f.eta_min) == (7, 7, 3e-4, 1e-5)
 

@@ -13,6 +13,10 @@ Rerun only for a deliberate behaviour change, in its own commit with its evidenc
 A new scenario family is added to the golden set without touching the recorded ones (their
 inputs and decisions stay as they are):
     python tools/record_golden_decisions.py --add highway_cut_in highway_merge
+
+A new shipped model keeps the recorded inputs and replaces only their decisions (the inputs are
+planner inputs from closed loop; which model drove there does not matter for what they test):
+    python tools/record_golden_decisions.py --rescore
 """
 from __future__ import annotations
 
@@ -64,7 +68,12 @@ def main(argv=None) -> int:
     p.add_argument("--out", type=Path, default=OUT)
     p.add_argument("--add", nargs="+", metavar="FAMILY", help="record only these families (scenarios/FAMILY.yaml) "
                    "and append them to the existing golden file, whose sequences and decisions are kept")
+    p.add_argument("--rescore", action="store_true", help="keep the golden file's inputs and record today's "
+                   "planner's decisions on them (a new shipped model)")
     a = p.parse_args(argv)
+    if a.rescore:
+        old = golden.load(a.out)
+        return _save(a.out, old["sequences"], _decide(old["sequences"]))
     paths = sorted((ROOT / "scenarios").glob("*.yaml"))
     old = None
     if a.add:
@@ -85,19 +94,28 @@ def main(argv=None) -> int:
             simulate(sc, "driveirl", built=rec)
             sequences.append(rec.encoder.encoded())
             print(f"{rec.name}: {len(rec.encoder.inputs)} inputs ({time.perf_counter() - t0:.0f} s)", flush=True)
-    results = {}
-    for cfg, (name, options) in CONFIGS.items():
-        results[cfg] = [golden.decisions(lambda: make_planner(name, options), golden.decode(s)) for s in sequences]
-    planners = {k: {"planner": n, "options": o} for k, (n, o) in CONFIGS.items()}
+    results = _decide(sequences)
     if old is not None:
-        if old["planners"] != planners:
+        if old["planners"] != PLANNERS:
             p.error("--add: the golden file's planner configurations differ from CONFIGS (rerun without --add)")
         sequences = old["sequences"] + sequences
         results = {k: old["results"][k] + results[k] for k in CONFIGS}
-    golden.save(a.out, sequences, planners, results)
+    return _save(a.out, sequences, results)
+
+
+PLANNERS = {k: {"planner": n, "options": o} for k, (n, o) in CONFIGS.items()}
+
+
+def _decide(sequences: list[dict]) -> dict[str, list]:
+    """Every configuration's decisions on every sequence."""
+    return {cfg: [golden.decisions(lambda: make_planner(name, options), golden.decode(s)) for s in sequences]
+            for cfg, (name, options) in CONFIGS.items()}
+
+
+def _save(out: Path, sequences: list[dict], results: dict) -> int:
+    golden.save(out, sequences, PLANNERS, results)
     n = sum(len(s["inputs"]) for s in sequences)
-    print(f"{a.out.relative_to(ROOT)}: {n} inputs in {len(sequences)} sequences, "
-          f"{a.out.stat().st_size / 1e6:.1f} MB")
+    print(f"{out.relative_to(ROOT)}: {n} inputs in {len(sequences)} sequences, {out.stat().st_size / 1e6:.1f} MB")
     return 0
 
 

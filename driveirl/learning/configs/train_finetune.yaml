@@ -1,4 +1,5 @@
-# The shipped model (issue 4, session 7): one DAgger round as a fine-tune. The session-4 model
+# The Strip model (issue 4, session 7; the shipped driveirl_default.pt until train_highway.yaml
+# fine-tuned it on highway data): one DAgger round as a fine-tune. The session-4 model
 # (driveirl_round0.pt, trained by train_default.yaml) drives every NGSIM train pair in closed
 # loop as `driveirl eval-cf` does (`rollout_aug`, the same samples as train_rollout.yaml);
 # training then starts from that model's weights (`init_checkpoint`) and runs one 7-epoch
@@ -33,4 +34,4 @@ balance: false
 cache_dir: results/cache/train_features
 workers: 2
 threads: 2
-out: driveirl/checkpoints/driveirl_default.pt
+out: driveirl/checkpoints/driveirl_strip.pt   # shipped as driveirl_default.pt in sessions 7-13
