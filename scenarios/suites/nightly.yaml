@@ -1,7 +1,7 @@
 # The nightly stress suite: randomized variants of every scenario family for DriveIRL with and
 # without its safety filter, IDM, constant speed and PDM-Closed, and the regression scenarios
-# (scenarios/regressions/: failures cosim search found) once each (720 runs, at most 44,200
-# simulated s: an estimated 65-80 min on 2 cores from docs/suite.md's throughput, not re-measured); .github/workflows/nightly.yml runs it on a
+# (scenarios/regressions/: failures cosim search found) once each (930 runs, at most 50,850
+# simulated s: an estimated 85-100 min on 2 cores from docs/suite.md's throughput, not re-measured); .github/workflows/nightly.yml runs it on a
 # schedule and publishes the report. Compare with the previous night: --compare PREV/summary.json
 name: nightly
 seed: 2026
@@ -26,6 +26,9 @@ families:
   - {scenario: ../turn_left.yaml, variants: 14}
   - {scenario: ../dense_traffic.yaml, variants: 14}
   - {scenario: ../strip_route.yaml, variants: 3}
+  - {scenario: ../highway_cut_in.yaml, variants: 14}
+  - {scenario: ../highway_merge.yaml, variants: 14}
+  - {scenario: ../highway_queue_tail.yaml, variants: 14}
   - {scenario: ../regressions/cut_in_t0000_no_safe_proposal.yaml, variants: 1}
   - {scenario: ../regressions/cut_in_t0013_no_safe_proposal.yaml, variants: 1}
   - {scenario: ../regressions/cut_in_t0014_no_safe_proposal.yaml, variants: 1}

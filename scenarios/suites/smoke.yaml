@@ -1,4 +1,4 @@
-# CI smoke suite (.ci/run): a few short variants of three families for DriveIRL, IDM, constant speed and PDM-Closed;
+# CI smoke suite (.ci/run): a few short variants of four families (the strip and the freeway) for DriveIRL, IDM, constant speed and PDM-Closed;
 # 25-60 s on 2 cores (33 s and 25 s measured on the shared development VM). Checks
 # the whole suite path: workers, results.jsonl, summary.json and the takeover-rate report.
 name: smoke
@@ -16,3 +16,4 @@ families:
   - {scenario: ../cut_in.yaml, variants: 1}
   - {scenario: ../hard_brake.yaml, variants: 1}
   - {scenario: ../pedestrian_crossing.yaml, variants: 1, overrides: {duration_s: 16.0}}
+  - {scenario: ../highway_cut_in.yaml, variants: 1}
