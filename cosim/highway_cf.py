@@ -146,9 +146,14 @@ def add_highway_cf_parser(subparsers) -> argparse.ArgumentParser:
 
 
 def main_highway_cf(args) -> int:
-    if not 11.0 <= args.duration <= 600.0:
-        print(f"cosim highway-cf: error: --duration: expected 11-600 s (a training window needs 11 s), "
-              f"got {args.duration:g}", file=sys.stderr)
+    from cosim.cli import UsageError, check_writable_dir
+
+    try:
+        if not 11.0 <= args.duration <= 600.0:
+            raise UsageError(f"--duration: expected 11-600 s (a training window needs 11 s), got {args.duration:g}")
+        check_writable_dir(args.out, "--out")
+    except UsageError as err:
+        print(f"cosim highway-cf: error: {err}", file=sys.stderr)
         return 2
     wall0 = time.perf_counter()
     pairs = simulate(args.pairs, args.seed, args.duration)

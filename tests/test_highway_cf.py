@@ -44,6 +44,15 @@ def test_simulated_followers_are_the_expert_behind_the_leader(tmp_path):
     assert main_highway_cf(Args) == 2  # shorter than a training window
 
 
+def test_bad_output_folder_is_one_line_exit_2(tmp_path, capsys):
+    from cosim.cli import main
+
+    (tmp_path / "f").write_text("")
+    assert main(["highway-cf", "--pairs", "2", "--out", str(tmp_path / "f" / "hw")]) == 2
+    err = capsys.readouterr().err.strip()
+    assert len(err.splitlines()) == 1 and "--out" in err and "is a file, expected a folder" in err
+
+
 def _result(v, rmse):
     return PairResult(pair_id=f"p{v}", n_steps=10, duration_s=0.9, spacing_rmse_m=rmse, speed_rmse_mps=1.0,
                       collision_free=True, min_gap_m=1.0, first_collision_t_s=None, real_min_gap_m=1.0,
