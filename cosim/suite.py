@@ -393,7 +393,8 @@ class FolderLock:
     ``SuiteError`` instead of running every run again beside the first. The kernel releases it
     when the owner exits, killed or not."""
 
-    def __init__(self, out: Path):
+    def __init__(self, out: Path, holder: str = "a suite"):
+        """``holder``: who may hold the folder, for the message (a search shares the lock)."""
         out.mkdir(parents=True, exist_ok=True)
         self.fd = os.open(out / LOCK, os.O_RDWR | os.O_CREAT, 0o644)
         try:
@@ -401,7 +402,7 @@ class FolderLock:
         except BlockingIOError:
             owner = os.pread(self.fd, 32, 0).decode(errors="replace").strip() or "?"
             os.close(self.fd)
-            raise SuiteError(f"{out}: a suite is running in this folder (pid {owner}); wait for it "
+            raise SuiteError(f"{out}: {holder} is running in this folder (pid {owner}); wait for it "
                              f"to finish, or use --out elsewhere") from None
         os.ftruncate(self.fd, 0)
         os.pwrite(self.fd, str(os.getpid()).encode(), 0)

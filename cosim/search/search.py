@@ -21,7 +21,6 @@ from __future__ import annotations
 import importlib.util
 import json
 import os
-import re
 import time
 import warnings
 from dataclasses import asdict, dataclass, field
@@ -212,11 +211,9 @@ def _locked(cfg: SearchConfig, space: Space, out: Path, budget: int, workers: in
             progress: bool) -> dict:
     """One search with its folder locked (the suite's lock: one search or suite per folder)."""
     try:
-        lock = FolderLock(out)
+        lock = FolderLock(out, holder="a search or suite")
     except SuiteError as err:
-        pid = re.search(r"\(pid [^)]*\)", str(err))
-        raise SearchError(f"{out}: a search or suite is running in this folder {pid.group(0) if pid else ''}; "
-                          f"wait for it to finish, or use --out elsewhere") from None
+        raise SearchError(str(err)) from None
     try:
         return _search(cfg, space, out, budget, workers, backend, address, resume, run_timeout_s, keep_logs,
                        threshold, progress)
