@@ -3,7 +3,6 @@ highway scenario families in closed loop (real libsumo), and the freeway demonst
 from __future__ import annotations
 
 import json
-import types
 
 import numpy as np
 import pytest
@@ -13,12 +12,11 @@ from cosim.closed_loop.runner import simulate
 from cosim.record import load_config, record, run_specs
 from cosim.scenarios.schema import load_scenario
 from cosim.sumo.mapping import build_route, lane_chain, load_net_map, route_edges
-from cosim.sumo.networks import NETWORKS_DIR, network_files
+from cosim.sumo.networks import network_files
 from driveirl.learning.data.demos import windows
 from driveirl.learning.data.mapio import load_map
 from driveirl.runlog import MODE_EXPERT, RunLog
 
-FREEWAY = NETWORKS_DIR / "freeway"
 FREEWAY_MPS = 29.06  # [m/s] 65 mph
 RAMP_MPS = ARTERIAL_MPS = 20.12  # [m/s] 45 mph
 LANE_W = 3.6  # [m]
@@ -34,16 +32,6 @@ def files():
 @pytest.fixture(scope="module")
 def net(files):
     return sumolib.net.readNet(str(files.net), withInternal=True)
-
-
-def test_freeway_sources_match_generator(tmp_path):
-    """The committed plain-XML sources are what make_sources.py writes (no hand edits lost)."""
-    script = FREEWAY / "make_sources.py"
-    mod = types.ModuleType("freeway_make_sources")  # exec'd, so no __pycache__ lands in networks/
-    mod.__file__ = str(script)
-    exec(compile(script.read_text(), str(script), "exec"), mod.__dict__)
-    for p in mod.write_all(tmp_path):
-        assert p.read_text() == (FREEWAY / p.name).read_text(), f"{p.name} differs from make_sources.py"
 
 
 def test_freeway_lanes_speeds_and_geometry(net, files):

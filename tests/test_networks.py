@@ -136,16 +136,18 @@ def test_build_failure_raises_with_netconvert_stderr(tmp_path, monkeypatch):
 
 
 # ------------------------------------------------------------------------------------------
-# strip: sources, rebuild
+# strip and freeway: sources from their generators; rebuild
 # ------------------------------------------------------------------------------------------
-def test_strip_sources_match_generator(tmp_path):
+@pytest.mark.parametrize("name", ["strip", "freeway"])
+def test_sources_match_generator(name, tmp_path):
     """The committed plain-XML sources are what make_sources.py writes (no hand edits lost)."""
-    script = STRIP / "make_sources.py"
-    mod = types.ModuleType("strip_make_sources")  # exec'd, so no __pycache__ lands in networks/
+    folder = NETWORKS_DIR / name
+    script = folder / "make_sources.py"
+    mod = types.ModuleType(f"{name}_make_sources")  # exec'd, so no __pycache__ lands in networks/
     mod.__file__ = str(script)
     exec(compile(script.read_text(), str(script), "exec"), mod.__dict__)
     for p in mod.write_all(tmp_path):
-        assert p.read_text() == (STRIP / p.name).read_text(), f"{p.name} differs from make_sources.py"
+        assert p.read_text() == (folder / p.name).read_text(), f"{p.name} differs from make_sources.py"
 
 
 def _net_signature(root):
