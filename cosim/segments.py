@@ -7,7 +7,7 @@ expert run's at t0: everything is deterministic), engages the planner at t0 as a
 recovery (with the planner's 1 s of history filled from the expert's states) and stops at
 t0 + length. Starts t0 = 0, spacing, 2 spacing, ... while t0 + length <= the scenario's duration
 (and the expert run's: one that reached its route's end earlier has fewer, perhaps none); with
-``max_segments``, that many of them evenly spread (suites use SUITE_MAX_SEGMENTS).
+``max_segments``, that many of them evenly spread (suites: SUITE_SEGMENTS).
 
 segment's L2 = the mean of l2_with_yaw (and l2) over the segment's steps t0 < t < t0 + length
 that the planner drove (:func:`cosim.metrics.own_steps`, the rule of the whole-run L2: a
@@ -32,7 +32,6 @@ from driveirl.runlog import RunLog
 
 SEGMENT_S = 15.0  # [s] nuPlan's closed-loop segment length
 SEGMENT_SPACING_S = 15.0  # [s] between segment starts (back to back)
-SUITE_MAX_SEGMENTS = 4  # per run in a suite with segments: true (bounds a long run's cost)
 _EPS_S = 1e-6  # [s]
 
 
@@ -61,6 +60,11 @@ class SegmentScore:
     l2_m: float | None  # [m]
     takeovers: int = 0
     end_reason: str = "duration"
+
+
+# a suite with segments: true: at most 4 segments a run (bounds a long run's cost); its expert
+# row scores its own run instead of re-running every segment
+SUITE_SEGMENTS = SegmentOptions(simulate_expert=False, max_segments=4)
 
 
 def segment_starts(duration_s: float, opts: SegmentOptions) -> list[float]:

@@ -45,7 +45,7 @@ import yaml
 from pydantic import ValidationError
 
 from cosim.scenarios.schema import ScenarioError, Suite, deep_merge, format_validation_error, load_scenario
-from cosim.segments import SUITE_MAX_SEGMENTS, SegmentError, SegmentOptions, segment_starts
+from cosim.segments import SUITE_SEGMENTS, SegmentError, segment_starts
 from driveirl.registry import PlannerLoadError, make_planner
 from driveirl.yamlfile import read_yaml
 
@@ -102,10 +102,6 @@ def _merge(*dicts: dict) -> dict:
 # ---- tasks ----------------------------------------------------------------------------------
 def run_id(family: str, variant: int, planner: str) -> str:
     return f"{family}/{variant:03d}/{planner}"
-
-
-# a suite's segment L2: at most SUITE_MAX_SEGMENTS per run; the expert row scores its own run
-SUITE_SEGMENTS = SegmentOptions(simulate_expert=False, max_segments=SUITE_MAX_SEGMENTS)
 
 
 def make_tasks(suite: Suite, files: list[Path], out: Path) -> tuple[list[dict], list[dict]]:
