@@ -38,6 +38,7 @@ CONFIGS = {  # name -> (planner, options): the shipped planner, and its network 
     "driveirl": ("driveirl", {}),
     "driveirl_no_filter": ("driveirl", {"safety_filter": False}),
 }
+PLANNERS = {k: {"planner": n, "options": o} for k, (n, o) in CONFIGS.items()}  # as the golden file stores them
 
 
 class Recorder:
@@ -101,9 +102,6 @@ def main(argv=None) -> int:
         sequences = old["sequences"] + sequences
         results = {k: old["results"][k] + results[k] for k in CONFIGS}
     return _save(a.out, sequences, results)
-
-
-PLANNERS = {k: {"planner": n, "options": o} for k, (n, o) in CONFIGS.items()}
 
 
 def _decide(sequences: list[dict]) -> dict[str, list]:
