@@ -109,6 +109,9 @@ DIRECTION_WINDOW_S = 1.0  # [s] driving_direction_compliance time_horizon
 DIRECTION_COMPLIANCE_M = 2.0  # [m] backwards progress below this in a window is fine
 DIRECTION_VIOLATION_M = 6.0  # [m] backwards progress at or above this scores 0
 
+# the metrics that need the expert reference: None without it (nuPlan's progress ratio then 1,
+# and its score with it)
+EXPERT_METRICS = ("l2_yaw_m", "l2_m", "expert_route_progress_m", "nuplan_progress_ratio", "nuplan_score")
 _TTC_CHUNK_BOXES = 200_000  # projected box pairs per vectorised TTC chunk (bounds memory)
 
 

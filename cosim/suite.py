@@ -297,13 +297,29 @@ class _Worker:
         self.proc.join(KILL_GRACE_S)
 
 
-def run_processes(tasks: Iterable[dict], workers: int, timeout_s: float, on_record: Callable[[dict], None]) -> None:
-    """Run tasks on ``workers`` spawned processes; a dead or timed-out worker is replaced. A run's
-    timeout counts from when a started worker (imports done) takes it."""
-    ctx = mp.get_context("spawn")
-    pending = deque(tasks)
-    pool = [_Worker(ctx) for _ in range(min(workers, len(pending)))]
-    try:
+class WorkerPool:
+    """Spawned worker processes that outlive one batch of tasks: a search runs batch after batch
+    on the same workers (each worker's start-up, 1-3 s of imports, paid once). A dead or
+    timed-out worker is replaced; ``close`` (or leaving the ``with`` block) ends them all."""
+
+    def __init__(self, workers: int):
+        self.ctx = mp.get_context("spawn")
+        self.size = int(workers)
+        self.pool: list[_Worker] = []
+
+    def __enter__(self) -> "WorkerPool":
+        return self
+
+    def __exit__(self, *exc) -> None:
+        self.close()
+
+    def run(self, tasks: Iterable[dict], timeout_s: float, on_record: Callable[[dict], None]) -> None:
+        """Run the tasks, at most ``workers`` at once; returns when all have a record. A run's
+        timeout counts from when a started worker (imports done) takes it."""
+        pending = deque(tasks)
+        pool = self.pool
+        while len(pool) < min(self.size, len(pending)):  # started on first need, then kept
+            pool.append(_Worker(self.ctx))
         while pending or any(w.task for w in pool):
             for w in pool:
                 if w.ready and w.task is None and pending:
@@ -336,14 +352,22 @@ def run_processes(tasks: Iterable[dict], workers: int, timeout_s: float, on_reco
                     code = w.proc.exitcode
                     on_record(error_record(w.task, death_message(code), elapsed))
                     w.stop(kill=True)
-                    pool[i] = _Worker(ctx)
+                    pool[i] = _Worker(self.ctx)
                 elif elapsed > timeout_s:
                     on_record(error_record(w.task, f"timed out after {timeout_s:g} s", elapsed))
                     w.stop(kill=True)
-                    pool[i] = _Worker(ctx)
-    finally:
-        for w in pool:
+                    pool[i] = _Worker(self.ctx)
+
+    def close(self) -> None:
+        for w in self.pool:
             w.stop(kill=bool(w.task))
+        self.pool = []
+
+
+def run_processes(tasks: Iterable[dict], workers: int, timeout_s: float, on_record: Callable[[dict], None]) -> None:
+    """Run tasks on ``workers`` spawned processes, started for these tasks and ended after them."""
+    with WorkerPool(workers) as pool:
+        pool.run(tasks, timeout_s, on_record)
 
 
 def run_ray(tasks: Iterable[dict], workers: int, timeout_s: float, on_record: Callable[[dict], None],
@@ -464,8 +488,9 @@ def _run_locked(suite: Suite, files: list[Path], out: Path, workers: int | None,
         if progress:
             print(progress_line(rec, state["done"], len(runs), time.monotonic() - state["t0"]), flush=True)
 
-    runner = (lambda ts, cb: run_ray(ts, n, suite.run_timeout_s, cb, address)) if backend == "ray" else \
-        (lambda ts, cb: run_processes(ts, n, suite.run_timeout_s, cb))
+    pool = WorkerPool(n) if backend != "ray" else None  # the experts' workers run the runs too
+    runner = (lambda ts, cb: run_ray(ts, n, suite.run_timeout_s, cb, address)) if pool is None else \
+        (lambda ts, cb: pool.run(ts, suite.run_timeout_s, cb))
     try:
         if experts:
             if progress:
@@ -473,6 +498,8 @@ def _run_locked(suite: Suite, files: list[Path], out: Path, workers: int | None,
             runner(experts, lambda rec: None)  # a failed expert fails again, visibly, in its runs
         runner(todo, record)
     finally:
+        if pool is not None:
+            pool.close()
         log.close()
     records = load_records(results)
     summary = summarize(records, resolved)

@@ -12,9 +12,10 @@ import pytest
 import yaml
 
 from cosim.cli import main
+from cosim.metrics import EXPERT_METRICS
 from cosim.search.dedupe import dedupe, distance
 from cosim.search.objective import MARGINS, OBJECTIVES, evaluate
-from cosim.search.search import SearchError, run_search, trial_records
+from cosim.search.search import SearchError, make_config, run_search, trial_records
 from cosim.search.space import fixed_tree, space_of
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -185,7 +186,10 @@ def test_a_found_scenario_reproduces_its_failure_under_cosim_run(searched, tmp_p
     assert main(["run", str(found), "--planner", "constant_speed", "--out", str(tmp_path / "run"), "--no-replay"]) == 0
     metrics = json.loads((tmp_path / "run" / "metrics.json").read_text())
     assert metrics["takeovers"] == rec["takeovers"] and metrics["takeovers"][0]["reason"] == d["reason"]
-    assert {k: metrics[k] for k in rec["metrics"]} == rec["metrics"]
+    # the search ran no expert reference (the takeover objective does not need it): the rest is the same
+    same = [k for k in rec["metrics"] if k not in EXPERT_METRICS]
+    assert rec["metrics"]["l2_yaw_m"] is None and metrics["l2_yaw_m"] is not None
+    assert {k: metrics[k] for k in same} == {k: rec["metrics"][k] for k in same}
 
 
 def test_resumed_searches_give_the_same_summary(searched, tmp_path):
@@ -209,3 +213,11 @@ def test_resumed_searches_give_the_same_summary(searched, tmp_path):
         run_search(SCENARIO, out=grown, resume=True, **{**SEARCH, "seed": 2})
     run_search(SCENARIO, out=grown, resume=True, **SEARCH)
     assert _json(grown) == _json(searched)
+
+
+@pytest.mark.parametrize("objective,planner,expert", [("takeover", "constant_speed", False), ("min_gap", "idm", False),
+                                                       ("nuplan", "constant_speed", True),
+                                                       ("takeover", "expert_projection", True)])
+def test_a_trial_runs_the_expert_only_where_the_objective_or_planner_needs_it(objective, planner, expert):
+    cfg, _ = make_config(SCENARIO, planner, None, objective, "random", 0)
+    assert cfg.expert_reference is expert

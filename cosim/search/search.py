@@ -23,7 +23,7 @@ import json
 import os
 import time
 import warnings
-from dataclasses import asdict, dataclass, field
+from dataclasses import asdict, dataclass, field, replace
 from pathlib import Path
 
 import yaml
@@ -33,7 +33,7 @@ from cosim.scenarios.schema import ScenarioError, load_scenario
 from cosim.search.dedupe import THRESHOLD, dedupe, trial_id
 from cosim.search.objective import OBJECTIVES, evaluate
 from cosim.search.space import Space, SpaceError, fixed_tree, space_of
-from cosim.suite import LOCK, RESULTS, FolderLock, ResultLog, SuiteError, is_retried, run_processes, run_ray
+from cosim.suite import LOCK, RESULTS, FolderLock, ResultLog, SuiteError, WorkerPool, is_retried, run_ray
 from driveirl.registry import make_planner
 from driveirl.yamlfile import read_yaml
 
@@ -63,6 +63,9 @@ class SearchConfig:
     seed: int
     startup_trials: int = STARTUP_TRIALS
     optuna: str = field(default="", compare=False)
+    # whether each trial also runs the expert reference: only the nuplan objective and planners
+    # that follow the expert's run (set_reference) need it; without it a trial costs one run, not two
+    expert_reference: bool = field(default=True, compare=False)
 
     def as_dict(self) -> dict:
         return asdict(self)
@@ -95,9 +98,9 @@ def make_config(scenario: str | Path, planner: str | None, planner_options: dict
         raise SearchError("--planner expert: the expert is the reference every run is scored against, not a planner to search")
     options = dict(sc.planner.options) if planner == sc.planner.name else {}  # as cosim run merges them
     options.update(planner_options or {})
-    make_planner(planner, options)  # an unknown planner or option: PlannerLoadError now, not per trial
+    built = make_planner(planner, options)  # an unknown planner or option: PlannerLoadError now, not per trial
     cfg = SearchConfig(str(path.resolve()), tree, planner, options, objective, sampler, int(seed), int(startup_trials),
-                       optuna.__version__)
+                       optuna.__version__, expert_reference=objective == "nuplan" or hasattr(built, "set_reference"))
     return cfg, space
 
 
@@ -143,8 +146,9 @@ def trial_yaml(cfg: SearchConfig, space: Space, values: dict, trial: int) -> str
 def _task(cfg: SearchConfig, out: Path, trial: int, keep_logs: bool) -> dict:
     """A suite-style run task (cosim.suite.run_task) of one trial."""
     tid = trial_id(trial)
+    overrides = {} if cfg.expert_reference else {"outputs": {"expert_reference": False}}
     return dict(kind="run", run_id=f"{cfg.name}/{tid}/{cfg.planner}", family=cfg.name, variant=None,
-                scenario=str((out / "trials" / f"{tid}.yaml").resolve()), overrides={}, suite_seed=0,
+                scenario=str((out / "trials" / f"{tid}.yaml").resolve()), overrides=overrides, suite_seed=0,
                 suite_dir=str(out.resolve()), cwd=os.getcwd(), keep_logs=keep_logs, planner=cfg.planner,
                 planner_name=cfg.planner, planner_options=dict(cfg.planner_options), run_dir=f"runs/{tid}")
 
@@ -173,8 +177,7 @@ def run_search(scenario: str | Path, budget: int, planner: str | None = None, pl
     summary = _locked(cfg, space, out, budget, workers, backend, address, resume, run_timeout_s, keep_logs,
                       threshold, progress)
     if baseline_random:
-        base_cfg = SearchConfig(cfg.scenario, cfg.tree, cfg.planner, cfg.planner_options, cfg.objective, "random",
-                                cfg.seed, cfg.startup_trials, cfg.optuna)
+        base_cfg = replace(cfg, sampler="random")
         if progress:
             print(f"random baseline: {budget} trials, seed {seed}, in {out / BASELINE}", flush=True)
         base = _locked(base_cfg, space, out / BASELINE, budget, workers, backend, address, resume,
@@ -259,6 +262,7 @@ def _search(cfg: SearchConfig, space: Space, out: Path, budget: int, workers: in
     state = {"done": len(recorded)}
     if progress and recorded:
         print(f"resuming: replaying {len(recorded)} recorded trial(s)", flush=True)
+    pool = WorkerPool(workers)  # one set of workers for every batch (started on the first run)
     try:
         n = 0
         while n < budget:
@@ -300,7 +304,7 @@ def _search(cfg: SearchConfig, space: Space, out: Path, budget: int, workers: in
                 if backend == "ray":
                     run_ray(tasks, workers, run_timeout_s, record, address)
                 else:
-                    run_processes(tasks, min(workers, len(tasks)), run_timeout_s, record)
+                    pool.run(tasks, run_timeout_s, record)
             for i, trial in enumerate(asked):  # told in trial order, whichever finished first
                 value = results[n + i].get("value")
                 if value is None:
@@ -309,6 +313,7 @@ def _search(cfg: SearchConfig, space: Space, out: Path, budget: int, workers: in
                     study.tell(trial, float(value))
             n += size
     finally:
+        pool.close()
         log.close()
     records = [r for r in trial_records(out / RESULTS) if r["trial"] < budget]
     summary = summarize(cfg, space, records, budget, threshold)
