@@ -112,6 +112,7 @@ DIRECTION_VIOLATION_M = 6.0  # [m] backwards progress at or above this scores 0
 # the metrics that need the expert reference: None without it (nuPlan's progress ratio then 1,
 # and its score with it)
 EXPERT_METRICS = ("l2_yaw_m", "l2_m", "expert_route_progress_m", "nuplan_progress_ratio", "nuplan_score")
+CONTACT_SLACK_M = 1e-6  # [m] slack of the exact pre-filters below (centre distance against half-diagonals)
 _TTC_CHUNK_BOXES = 200_000  # projected box pairs per vectorised TTC chunk (bounds memory)
 
 
@@ -122,22 +123,6 @@ def _to_ego_frame(log: RunLog, points: np.ndarray) -> np.ndarray:
     c = np.cos(log.ego_yaw).reshape((log.n_steps,) + (1,) * (points.ndim - 2))
     s = np.sin(log.ego_yaw).reshape(c.shape)
     return np.stack([c * rel[..., 0] + s * rel[..., 1], -s * rel[..., 0] + c * rel[..., 1]], axis=-1)
-
-
-def _overlap(a: np.ndarray, b: np.ndarray) -> np.ndarray:
-    """boxes_overlap with broadcasting of the leading dimensions of corners a and b (..., 4, 2)."""
-    shape = np.broadcast_shapes(a.shape, b.shape)
-    return boxes_overlap(np.broadcast_to(a, shape), np.broadcast_to(b, shape))
-
-
-def _ego_corners(log: RunLog) -> np.ndarray:
-    """Ego box corners (T, 4, 2) [m]."""
-    return box_corners(log.ego_xy, log.ego_yaw, log.ego_length, log.ego_width)
-
-
-def _agent_corners(log: RunLog) -> np.ndarray:
-    """Agent box corners (T, N, 4, 2) [m] (garbage where invalid: always mask with agents_valid)."""
-    return box_corners(log.agents_xy, log.agents_yaw, log.agents_length, log.agents_width)
 
 
 def agents_ahead(log: RunLog) -> np.ndarray:
@@ -152,13 +137,30 @@ def collision_matrix(log: RunLog) -> tuple[np.ndarray, np.ndarray]:
 
     overlap: the ego's oriented box and the valid agent's oriented box overlap or touch
     (separating-axis test, driveirl.geometry.boxes_overlap). front: overlap and the agent's
-    centre lies ahead of the ego's centre (ego-frame longitudinal coordinate > 0).
+    centre lies ahead of the ego's centre (ego-frame longitudinal coordinate > 0). Only pairs
+    whose centres are within both half-diagonals (+ 1 um) are tested: the others cannot touch.
     """
+    overlap = np.zeros(log.agents_valid.shape, bool)
     if log.agents_valid.size == 0:
-        z = np.zeros(log.agents_valid.shape, bool)
-        return z, z
-    overlap = _overlap(_ego_corners(log)[:, None], _agent_corners(log)) & log.agents_valid
+        return overlap, overlap.copy()
+    ti, ni = np.nonzero(log.agents_valid & (_centre_distance(log) <= _half_diagonals(log) + CONTACT_SLACK_M))
+    if ti.size:
+        ego = box_corners(log.ego_xy[ti], log.ego_yaw[ti], log.ego_length, log.ego_width)
+        other = box_corners(log.agents_xy[ti, ni], log.agents_yaw[ti, ni], log.agents_length[ti, ni],
+                            log.agents_width[ti, ni])
+        overlap[ti, ni] = boxes_overlap(ego, other)
     return overlap, overlap & agents_ahead(log)
+
+
+def _centre_distance(log: RunLog) -> np.ndarray:
+    """(T, N) [m] from the ego's centre to each agent's."""
+    return np.hypot(log.agents_xy[..., 0] - log.ego_xy[:, None, 0], log.agents_xy[..., 1] - log.ego_xy[:, None, 1])
+
+
+def _half_diagonals(log: RunLog) -> np.ndarray:
+    """(T, N) [m] the ego's half-diagonal plus each agent's: boxes whose centres are farther apart
+    cannot touch."""
+    return 0.5 * math.hypot(log.ego_length, log.ego_width) + 0.5 * np.hypot(log.agents_length, log.agents_width)
 
 
 def own_steps(log: RunLog, expert_run: bool) -> np.ndarray:
@@ -236,14 +238,19 @@ def _ttc_pairs(log: RunLog, horizon_s: float = TTC_HORIZON_S, step_s: float = TT
     cand = agents_ahead(log) & (log.ego_v > moving_speed_mps)[:, None]  # (T, N)
     # exact pre-filter (a necessary condition for any overlap within the horizon): the centres
     # are at most (v_ego + |v_agent|) * horizon + both half-diagonals apart
-    reach = (
-        (log.ego_v[:, None] + np.abs(log.agents_v)) * tk[-1]
-        + 0.5 * math.hypot(log.ego_length, log.ego_width)
-        + 0.5 * np.hypot(log.agents_length, log.agents_width)
-    )
-    dist = np.linalg.norm(log.agents_xy - log.ego_xy[:, None, :], axis=-1)
-    cand &= np.where(cand, dist, np.inf) <= reach
+    reach = (log.ego_v[:, None] + np.abs(log.agents_v)) * tk[-1] + _half_diagonals(log)
+    cand &= np.where(cand, _centre_distance(log), np.inf) <= reach
     ti, ni = np.nonzero(cand)  # candidate (step, agent) pairs, P of them
+    # exact too: the centres move in straight lines, so their closest approach within the horizon
+    # is closed-form; farther than both half-diagonals, no projected sample can touch
+    r = log.agents_xy[ti, ni] - log.ego_xy[ti]  # (P, 2) [m]
+    vel = lambda yaw, v: np.stack([np.cos(yaw), np.sin(yaw)], -1) * np.asarray(v, float)[:, None]  # noqa: E731
+    w = vel(log.agents_yaw[ti, ni], log.agents_v[ti, ni]) - vel(log.ego_yaw[ti], log.ego_v[ti])  # (P, 2) [m/s]
+    ww = np.einsum("pi,pi->p", w, w)
+    tau = np.clip(-np.einsum("pi,pi->p", r, w) / np.where(ww > 0.0, ww, 1.0), 0.0, tk[-1])
+    closest = np.hypot(r[:, 0] + w[:, 0] * tau, r[:, 1] + w[:, 1] * tau)
+    near = closest <= _half_diagonals(log)[ti, ni] + CONTACT_SLACK_M
+    ti, ni = ti[near], ni[near]
     if ti.size == 0:
         return none
 
@@ -270,17 +277,27 @@ def lead_gap(log: RunLog, kinds: tuple[int, ...] | None = None) -> np.ndarray:
     angled across the lane edge is as near as its part in the ego's way. inf when no candidate.
     """
     T, N = log.agents_valid.shape
+    gap = np.full((T, N), np.inf)
     if N == 0:
-        return np.full(T, np.inf)
-    local = _to_ego_frame(log, _agent_corners(log))  # (T, N, 4, 2)
-    xmin, _ = clipped_x_range(local[..., 0].reshape(-1, 4), local[..., 1].reshape(-1, 4),
-                              log.ego_width / 2.0)
-    xmin = xmin.reshape(T, N)
-    cand = agents_ahead(log) & np.isfinite(xmin)
+        return gap.min(axis=1, initial=np.inf)
+    centre = _to_ego_frame(log, log.agents_xy)  # (T, N, 2)
+    # exact pre-filter: a box whose centre is farther from the corridor than its half-diagonal
+    # has no part inside it
+    cand = log.agents_valid & (centre[..., 0] > 0.0) & (
+        np.abs(centre[..., 1]) <= log.ego_width / 2.0 + 0.5 * np.hypot(log.agents_length, log.agents_width)
+        + CONTACT_SLACK_M)
     if kinds is not None:
         cand &= np.isin(log.agents_kind, np.asarray(kinds))
-    gap = np.maximum(xmin - log.ego_length / 2.0, 0.0)
-    return np.where(cand, gap, np.inf).min(axis=1)
+    ti, ni = np.nonzero(cand)
+    if ti.size:
+        corners = box_corners(log.agents_xy[ti, ni], log.agents_yaw[ti, ni], log.agents_length[ti, ni],
+                              log.agents_width[ti, ni]) - log.ego_xy[ti, None, :]  # (P, 4, 2)
+        c, s = np.cos(log.ego_yaw[ti])[:, None], np.sin(log.ego_yaw[ti])[:, None]
+        lx = c * corners[..., 0] + s * corners[..., 1]
+        ly = -s * corners[..., 0] + c * corners[..., 1]
+        xmin, _ = clipped_x_range(lx, ly, log.ego_width / 2.0)
+        gap[ti, ni] = np.where(np.isfinite(xmin), np.maximum(xmin - log.ego_length / 2.0, 0.0), np.inf)
+    return gap.min(axis=1)
 
 
 # ---- comfort: cosim/comfort_metrics.py (Savitzky-Golay signals and the six bounds) --------

@@ -662,3 +662,52 @@ def test_numpy_savgol_equals_scipys():
                     want = savgol_filter(y, w, min(order, w - 1), deriv=d, delta=DT, mode="interp") \
                         if d <= min(order, w - 1) else np.zeros(n)
                     assert np.allclose(_savgol(y, w, order, d, DT), want, rtol=1e-10, atol=1e-9), (n, w, order, d)
+
+
+def _dense_scene(seed: int, T: int = 40, N: int = 30) -> RunLog:
+    """Random boxes around a moving ego (some touching, some near misses, some invalid)."""
+    rng = np.random.default_rng(seed)
+    ego_xy = np.cumsum(rng.uniform(0.0, 1.5, (T, 2)), axis=0)
+    agents_xy = ego_xy[:, None, :] + rng.uniform(-12.0, 12.0, (T, N, 2))
+    return make_log(ego_xy, ego_yaw=rng.uniform(-np.pi, np.pi, T), ego_v=rng.uniform(0.0, 15.0, T),
+                    agents_xy=agents_xy, agents_yaw=rng.uniform(-np.pi, np.pi, (T, N)),
+                    agents_v=rng.uniform(-1.0, 15.0, (T, N)), agents_length=rng.uniform(0.5, 12.0, (T, N)),
+                    agents_width=rng.uniform(0.5, 2.6, (T, N)), agents_valid=rng.uniform(size=(T, N)) > 0.1)
+
+
+@pytest.mark.parametrize("seed", range(4))
+def test_the_collision_ttc_and_gap_prefilters_are_exact(seed):
+    """Every pair by brute force (no pre-filter) against the metrics' pruned computations."""
+    from driveirl.geometry import box_corners, boxes_overlap, projected_contact
+    from driveirl.planning.ahead import clipped_x_range
+
+    log = _dense_scene(seed)
+    T, N = log.agents_valid.shape
+    ego = np.broadcast_to(box_corners(log.ego_xy, log.ego_yaw, log.ego_length, log.ego_width)[:, None], (T, N, 4, 2))
+    other = box_corners(log.agents_xy, log.agents_yaw, log.agents_length, log.agents_width)
+    overlap = boxes_overlap(ego, other) & log.agents_valid
+    got_overlap, got_front = M.collision_matrix(log)
+    assert overlap.any() and np.array_equal(got_overlap, overlap)
+    assert np.array_equal(got_front, overlap & M.agents_ahead(log))
+
+    tk = np.arange(31) * M.TTC_STEP_S
+    cand = M.agents_ahead(log) & (log.ego_v > M.TTC_MOVING_SPEED_MPS)[:, None]
+    ttc = np.full(T, np.inf)
+    for t, n in zip(*np.nonzero(cand)):
+        hit = projected_contact(log.ego_xy[t:t + 1], log.ego_yaw[t:t + 1], log.ego_v[t:t + 1], log.ego_length,
+                                log.ego_width, log.agents_xy[t, n][None], log.agents_yaw[t, n][None],
+                                log.agents_v[t, n][None], log.agents_length[t, n][None],
+                                log.agents_width[t, n][None], tk)[0]
+        if hit.any():
+            ttc[t] = min(ttc[t], tk[np.argmax(hit)])
+    got_ttc, _ = M.min_ttc(log)
+    assert np.isfinite(ttc).sum() > 5 and np.array_equal(got_ttc, ttc)
+
+    rel = other - log.ego_xy[:, None, None, :]
+    c, s = np.cos(log.ego_yaw)[:, None, None], np.sin(log.ego_yaw)[:, None, None]
+    xmin, _ = clipped_x_range((c * rel[..., 0] + s * rel[..., 1]).reshape(-1, 4),
+                              (-s * rel[..., 0] + c * rel[..., 1]).reshape(-1, 4), log.ego_width / 2.0)
+    xmin = xmin.reshape(T, N)
+    ok = M.agents_ahead(log) & np.isfinite(xmin)
+    gap = np.where(ok, np.maximum(xmin - log.ego_length / 2.0, 0.0), np.inf).min(axis=1)
+    assert np.isfinite(gap).sum() > 5 and np.array_equal(M.lead_gap(log), gap)
