@@ -40,10 +40,10 @@ class TrackerGains:
     curvature_window_min_m: float = 1.0  # [m] ... but at least this far
 
 
-def _interp(traj: Trajectory, t: float) -> tuple[float, float, float, float, float]:
+def _interp(traj: Trajectory, t: float, *fields: str) -> tuple[float, ...]:
+    """The trajectory's ``fields`` (e.g. "x", "v") at time t [s], clamped to its ends."""
     tt = np.clip(t, traj.t[0], traj.t[-1])
-    return tuple(float(np.interp(tt, traj.t, arr)) for arr in (traj.x, traj.y, traj.v, traj.a)) + (
-        float(np.interp(tt, traj.t, np.unwrap(traj.yaw))),)
+    return tuple(float(np.interp(tt, traj.t, getattr(traj, f))) for f in fields)
 
 
 def track(state: EgoState, traj: Trajectory, gains: TrackerGains = TrackerGains(),
@@ -55,8 +55,8 @@ def track(state: EgoState, traj: Trajectory, gains: TrackerGains = TrackerGains(
     commanded exactly its own acceleration. (Comparing the speed ``preview_s`` ahead with the
     current one counted the feed-forward twice: 1 + k_speed * preview_s = 1.12 times the
     plan's acceleration, a -5 m/s^2 plan braked at 5.6 m/s^2.)"""
-    _, _, _, a_r, _ = _interp(traj, state.t + gains.preview_s)
-    x_r, y_r, v_r, _, _ = _interp(traj, state.t)  # where and how fast the plan says the ego is now
+    (a_r,) = _interp(traj, state.t + gains.preview_s, "a")
+    x_r, y_r, v_r = _interp(traj, state.t, "x", "y", "v")  # where and how fast the plan says the ego is now
     c, s = math.cos(state.yaw), math.sin(state.yaw)
     e_lon = (x_r - state.x) * c + (y_r - state.y) * s
     a_cmd = a_r + gains.k_speed * (v_r - state.v) + gains.k_pos * e_lon

@@ -233,13 +233,13 @@ def _valid_plan(plan) -> bool:
 
 def _signals_ahead(sim: SumoSim, route, s_ego: float, ego_length: float) -> list[Signal]:
     """The next stop lines on the ego's route (SUMO's view from the ego's front bumper)."""
-    out = []
-    for tls, dist, state in sim.next_signals()[:MAX_SIGNALS]:
-        rs = s_ego + ego_length / 2.0 + dist
-        xy, yaw = interpolate_polyline(route.centerline, route.s, np.array(rs))
-        out.append(Signal(tls_id=tls, stop_xy=xy, state=_signal_state(state), route_s=float(rs),
-                          yaw=float(yaw)))
-    return out
+    ahead = sim.next_signals()[:MAX_SIGNALS]
+    if not ahead:
+        return []
+    rs = [s_ego + ego_length / 2.0 + dist for _, dist, _ in ahead]
+    xy, yaw = interpolate_polyline(route.centerline, route.s, np.array(rs))  # all stop lines at once
+    return [Signal(tls_id=tls, stop_xy=xy[i], state=_signal_state(state), route_s=float(rs[i]), yaw=float(yaw[i]))
+            for i, (tls, _, state) in enumerate(ahead)]
 
 
 def _append(rows, sim: SumoSim, ego: EgoState, agents, signals, offroad, route, s_ego, plan, ms, status, mode):

@@ -322,49 +322,54 @@ class SumoSim:
             K.VAR_LANE_ID: tc.vehicle.getLaneID(EGO_ID)}
         ego_yaw = float(angle_to_yaw(me[K.VAR_ANGLE]))
         ego_front = np.asarray(me[K.VAR_POSITION], float)
-        rows = []
+        # columns, not one tuple per road user: the conversions below run once on each column
+        ids, kind, front, angle, v, a, length, width, lane, lane_pos = ([] for _ in range(10))
         for vid, r in res.items():
             if vid == EGO_ID:
                 continue
-            yaw = float(angle_to_yaw(r[K.VAR_ANGLE]))
-            length = float(r[K.VAR_LENGTH])
-            kind = AgentKind.CYCLIST if r[K.VAR_VEHICLECLASS] == "bicycle" else AgentKind.VEHICLE
-            rows.append((vid, kind, np.asarray(r[K.VAR_POSITION], float), yaw, float(r[K.VAR_SPEED]),
-                         float(r[K.VAR_ACCELERATION]), length, float(r[K.VAR_WIDTH]),
-                         r[K.VAR_LANE_ID], float(r[K.VAR_LANEPOSITION]) - length / 2.0))
-        for pid in tc.person.getIDList():
-            pos = np.asarray(tc.person.getPosition(pid), float)
-            if np.hypot(*(pos - ego_front)) > SENSE_RADIUS_M:
-                continue
-            yaw = float(angle_to_yaw(tc.person.getAngle(pid)))
-            rows.append((pid, AgentKind.PEDESTRIAN, pos, yaw, float(tc.person.getSpeed(pid)), 0.0,
-                         float(tc.person.getLength(pid)), float(tc.person.getWidth(pid)), "", 0.0))
-        agents = self._pack(rows, ego_front)
+            ids.append(vid)
+            kind.append(AgentKind.CYCLIST if r[K.VAR_VEHICLECLASS] == "bicycle" else AgentKind.VEHICLE)
+            front.append(r[K.VAR_POSITION]); angle.append(r[K.VAR_ANGLE]); v.append(r[K.VAR_SPEED])
+            a.append(r[K.VAR_ACCELERATION]); length.append(r[K.VAR_LENGTH]); width.append(r[K.VAR_WIDTH])
+            lane.append(self.lane_index.get(r[K.VAR_LANE_ID], -1)); lane_pos.append(r[K.VAR_LANEPOSITION])
+        n_veh = len(ids)
+        pids = tc.person.getIDList()
+        pos = np.array([tc.person.getPosition(pid) for pid in pids], float).reshape(-1, 2)
+        near = np.hypot(pos[:, 0] - ego_front[0], pos[:, 1] - ego_front[1]) <= SENSE_RADIUS_M
+        for pid, xy in zip((p for p, ok in zip(pids, near) if ok), pos[near]):
+            ids.append(pid); kind.append(AgentKind.PEDESTRIAN); front.append(xy)
+            angle.append(tc.person.getAngle(pid)); v.append(tc.person.getSpeed(pid)); a.append(0.0)
+            length.append(tc.person.getLength(pid)); width.append(tc.person.getWidth(pid))
+            lane.append(-1); lane_pos.append(0.0)
+        agents = self._pack(ids, kind, front, angle, v, a, length, width, lane, lane_pos, n_veh, ego_front)
         return Surroundings(ego_front_xy=ego_front, ego_yaw=ego_yaw, ego_speed=float(me[K.VAR_SPEED]),
                             ego_accel=float(me[K.VAR_ACCELERATION]), ego_lane=me[K.VAR_LANE_ID], agents=agents)
 
-    def _pack(self, rows, ego_front) -> Agents:
+    def _pack(self, ids, kind, front, angle, v, a, length, width, lane, lane_pos, n_veh: int, ego_front) -> Agents:
+        """The road users as ``Agents`` of the sim's capacity, nearest first (box centres; the
+        first ``n_veh`` are vehicles, placed by their front bumper, the rest pedestrians)."""
         n = self.capacity
         out = Agents.empty(n)
-        if not rows:
+        if not ids:
             return out
-        front = np.array([r[2] for r in rows])
-        yaw = np.array([r[3] for r in rows])
-        length = np.array([r[6] for r in rows])
-        centre = np.where(np.array([r[1] != AgentKind.PEDESTRIAN for r in rows])[:, None],
-                          front_to_centre(front, yaw, length), front)
+        front = np.array(front, float).reshape(-1, 2)
+        yaw = angle_to_yaw(np.array(angle, float))
+        length = np.array(length, float)
+        centre = front.copy()
+        centre[:n_veh] = front_to_centre(front[:n_veh], yaw[:n_veh], length[:n_veh])
+        lane_s = np.array(lane_pos, float)
+        lane_s[:n_veh] -= length[:n_veh] / 2.0
         order = np.argsort(np.hypot(*(centre - ego_front).T), kind="stable")[:n]
         m = len(order)
-        ids = [rows[i][0] for i in order]
-        kind = out.kind.copy(); kind[:m] = [rows[i][1] for i in order]
-        xy = out.xy.copy(); xy[:m] = centre[order]
-        yw = out.yaw.copy(); yw[:m] = yaw[order]
-        v = out.v.copy(); v[:m] = [rows[i][4] for i in order]
-        a = out.a.copy(); a[:m] = [rows[i][5] for i in order]
-        ln = out.length.copy(); ln[:m] = length[order]
-        wd = out.width.copy(); wd[:m] = [rows[i][7] for i in order]
-        lane = out.lane.copy(); lane[:m] = [self.lane_index.get(rows[i][8], -1) for i in order]
-        ls = out.lane_s.copy(); ls[:m] = [rows[i][9] for i in order]
+
+        def col(values, template):
+            x = template.copy()
+            x[:m] = np.asarray(values)[order]
+            return x
+
         valid = out.valid.copy(); valid[:m] = True
-        return Agents(ids=tuple(ids) + ("",) * (n - m), kind=kind, xy=xy, yaw=yw, v=v, a=a,
-                      length=ln, width=wd, lane=lane, lane_s=ls, valid=valid)
+        return Agents(ids=tuple(ids[i] for i in order) + ("",) * (n - m), kind=col(kind, out.kind),
+                      xy=col(centre, out.xy), yaw=col(yaw, out.yaw), v=col(np.array(v, float), out.v),
+                      a=col(np.array(a, float), out.a), length=col(length, out.length),
+                      width=col(np.array(width, float), out.width), lane=col(lane, out.lane),
+                      lane_s=col(lane_s, out.lane_s), valid=valid)
