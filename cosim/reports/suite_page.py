@@ -21,6 +21,7 @@ from __future__ import annotations
 
 import math
 import zipfile
+from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable
 
@@ -103,7 +104,7 @@ def variants_worst_first(records: list[dict]) -> list[tuple[str, list[dict]]]:
     return [(key, recs) for _, key, recs in sorted(out, key=lambda o: o[0])]
 
 
-def planner_trace(rec: dict, log: RunLog) -> dict:
+def planner_trace(rec: dict, log: RunLog | EgoTrack) -> dict:
     """One planner's drive of a variant, decimated: time of the first point ``t0`` and spacing
     ``dt`` [s], x, y [POS_M], v [SPEED_MPS], ``m`` ('1' where SUMO's expert drove), and its
     takeovers as [t [s], x, y [POS_M], v [SPEED_MPS], reason] (place and time from the record, the
@@ -129,7 +130,7 @@ def planner_trace(rec: dict, log: RunLog) -> dict:
             "m": "".join("1" if b else "0" for b in mode.tolist()), "tk": tks}
 
 
-def overlays(records: list[dict], load: Callable[[str], RunLog | None],
+def overlays(records: list[dict], load: Callable[[str], RunLog | EgoTrack | None],
              max_bytes: int = MAX_OVERLAY_BYTES) -> tuple[list[dict], dict]:
     """(overlays, counts): for each variant of :func:`variants_worst_first` with logs of at least
     two planners (``load(run_dir)``: its RunLog, None when there is none), ``{key, family,
@@ -173,10 +174,10 @@ def _note(counts: dict) -> str:
 
 # ---- the data and the piece of the page -----------------------------------------------------------
 def build(records: list[dict], planners: list[str], has_report: Callable[[str], bool],
-          load: Callable[[str], RunLog | None], max_bytes: int = MAX_OVERLAY_BYTES) -> dict:
+          load: Callable[[str], RunLog | EgoTrack | None], max_bytes: int = MAX_OVERLAY_BYTES) -> dict:
     """The page's data (module docstring): ``records`` as results.jsonl holds them, ``planners``
     the suite's planner labels in order (colours), ``has_report(rel_path)`` whether a run's
-    report.html exists, ``load(run_dir)`` a run's RunLog or None."""
+    report.html exists, ``load(run_dir)`` a run's RunLog, its EgoTrack, or None."""
     rows = [run_row(r, has_report) for r in sorted(records, key=lambda r: str(r.get("run_id")))]
     names = list(planners) + sorted({str(r[3]) for r in rows if r[3] is not None} - set(planners))
     ovs, counts = overlays(records, load, max_bytes)
@@ -186,15 +187,36 @@ def build(records: list[dict], planners: list[str], has_report: Callable[[str], 
             "note": _note(counts)}
 
 
-def log_loader(out_dir: Path) -> Callable[[str], RunLog | None]:
-    """``load(run_dir)``: the RunLog of ``out_dir/run_dir/log.npz``, None when it is missing or
-    unreadable (a run of a suite without keep_logs, a file cut off by a kill)."""
-    def load(run_dir: str) -> RunLog | None:
+@dataclass(frozen=True)
+class EgoTrack:
+    """What an overlay draws of a run: the ego's drive only (a suite page reads this much of each
+    log.npz, not the road users' (T, N) arrays)."""
+
+    t: np.ndarray  # (T,) [s]
+    dt: float  # [s]
+    ego_xy: np.ndarray  # (T, 2) [m]
+    ego_v: np.ndarray  # (T,) [m/s]
+    ego_mode: np.ndarray  # (T,) MODE_PLANNER / MODE_EXPERT
+
+    @property
+    def n_steps(self) -> int:
+        return int(self.t.shape[0])
+
+    @staticmethod
+    def read(path: Path) -> "EgoTrack":
+        with np.load(path, allow_pickle=False) as z:  # npz members are read one by one, on access
+            return EgoTrack(t=z["t"], dt=float(z["dt"]), ego_xy=z["ego_xy"], ego_v=z["ego_v"], ego_mode=z["ego_mode"])
+
+
+def log_loader(out_dir: Path) -> Callable[[str], EgoTrack | None]:
+    """``load(run_dir)``: the ego's drive in ``out_dir/run_dir/log.npz``, None when it is missing
+    or unreadable (a run of a suite without keep_logs, a file cut off by a kill)."""
+    def load(run_dir: str) -> EgoTrack | None:
         path = Path(out_dir) / run_dir / "log.npz"
         if not path.is_file():
             return None
         try:
-            return RunLog.load(path)
+            return EgoTrack.read(path)
         except (OSError, ValueError, KeyError, TypeError, zipfile.BadZipFile):
             return None
     return load

@@ -81,12 +81,21 @@ def resolve(tree, rng: np.random.Generator | None = None, where: str = ""):
     return tree
 
 
-def distributions(tree, where: str = "") -> list[str]:
-    """Field paths of every distribution in ``tree`` (what a variant changes)."""
+def walk_distributions(tree, keys: tuple = ()):
+    """(keys, node) of every distribution in ``tree``, in document order: the keys (dict keys and
+    list indices) lead from the root to it."""
     if is_distribution(tree):
-        return [where]
+        yield keys, tree
+        return
     items = tree.items() if isinstance(tree, dict) else enumerate(tree) if isinstance(tree, list) else ()
-    return [p for k, v in items for p in distributions(v, f"{where}.{k}" if where else str(k))]
+    for k, v in items:
+        yield from walk_distributions(v, keys + (k,))
+
+
+def distributions(tree) -> list[str]:
+    """Field paths of every distribution in ``tree`` (what a variant changes), e.g.
+    ``events.0.action.gap_m``."""
+    return [".".join(str(k) for k in keys) for keys, _ in walk_distributions(tree)]
 
 
 def variant_rng(name: str, variant: int, seed: int = 0) -> np.random.Generator:

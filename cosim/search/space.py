@@ -14,7 +14,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Any
 
-from cosim.scenarios.variation import distributions, is_distribution
+from cosim.scenarios.variation import walk_distributions
 
 DECIMALS = 3  # as variation.py's draws
 
@@ -87,24 +87,12 @@ class SpaceError(ValueError):
     """A scenario that cannot be searched; the message names the file."""
 
 
-def _walk(tree, keys: tuple = ()):
-    """(keys, node) of every distribution in document order (variation.distributions' order)."""
-    if is_distribution(tree):
-        yield keys, tree
-    elif isinstance(tree, dict):
-        for k, v in tree.items():
-            yield from _walk(v, keys + (k,))
-    elif isinstance(tree, list):
-        for i, v in enumerate(tree):
-            yield from _walk(v, keys + (i,))
-
-
 def space_of(tree: dict, path: str | Path = "<scenario>") -> Space:
     """The search space of a raw scenario tree (as read from its YAML, distributions inline).
     Bounds are taken as declared; the tree is expected to have passed ``load_scenario`` (which
     checks every distribution)."""
     params = []
-    for keys, node in _walk(tree):
+    for keys, node in walk_distributions(tree):  # the paths and order the variants draw
         name = ".".join(str(k) for k in keys)
         kind = next(k for k in ("uniform", "normal", "choice") if k in node)
         spec = node[kind]
@@ -114,7 +102,6 @@ def space_of(tree: dict, path: str | Path = "<scenario>") -> Space:
             params.append(Param(name, keys, kind, float(spec[0]), float(spec[1])))
         else:
             params.append(Param(name, keys, kind, float(spec["low"]), float(spec["high"])))
-    assert [p.name for p in params] == distributions(tree)  # the same paths the variants draw
     if not params:
         raise SpaceError(f"{path}: no randomizable parameter to search (write a value as "
                          f"{{uniform: [lo, hi]}}, {{normal: {{mean, std, low, high}}}} or {{choice: [...]}})")
