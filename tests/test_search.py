@@ -221,3 +221,20 @@ def test_resumed_searches_give_the_same_summary(searched, tmp_path):
 def test_a_trial_runs_the_expert_only_where_the_objective_or_planner_needs_it(objective, planner, expert):
     cfg, _ = make_config(SCENARIO, planner, None, objective, "random", 0)
     assert cfg.expert_reference is expert
+
+
+def test_promote_writes_each_distinct_failure_once_as_a_fixed_scenario(searched, tmp_path, monkeypatch):
+    from cosim.scenarios.schema import load_scenario
+    from cosim.scenarios.variation import distributions
+    from cosim.search.regressions import promote
+
+    monkeypatch.chdir(ROOT)
+    s = json.loads(_json(searched))
+    files = promote(searched, tmp_path / "regressions")
+    assert [f.name for f in files] == [f"search_cut_in_s{SEARCH['seed']}_{d['id']}_{d['reason']}.yaml" for d in s["distinct"]]
+    for f, d in zip(files, s["distinct"]):
+        text = f.read_text()
+        assert str(ROOT) not in text and "tests/scenarios/search_cut_in.yaml" in text
+        assert distributions(yaml.safe_load(text)) == [] and load_scenario(f).duration_s > 0
+        assert text.endswith((searched / d["yaml"]).read_text().split("\n", 3)[-1])
+    assert promote(searched, tmp_path / "regressions") == files  # again: the same files, kept
