@@ -317,6 +317,10 @@ class WorkerPool:
         """Run the tasks, at most ``workers`` at once; returns when all have a record. A run's
         timeout counts from when a started worker (imports done) takes it."""
         pending = deque(tasks)
+        for i, w in enumerate(self.pool):  # one that died between batches is replaced
+            if not w.proc.is_alive():
+                w.stop(kill=True)
+                self.pool[i] = _Worker(self.ctx)
         pool = self.pool
         while len(pool) < min(self.size, len(pending)):  # started on first need, then kept
             pool.append(_Worker(self.ctx))

@@ -199,3 +199,24 @@ def test_sumo_warnings_come_out_prefixed_with_their_run(capfd):
     err = capfd.readouterr().err.splitlines()
     assert err[0].startswith("[straight/000/idm] Warning: Vehicle 'late' performs emergency braking"), err
     assert err[1:] == ["[straight/000/idm] ... and 1 more line(s) in runs/straight/000/idm/sumo.log"]
+
+
+def test_a_worker_pool_outlives_a_batch_and_replaces_a_worker_that_died_between_batches():
+    from cosim.suite import WorkerPool
+
+    with WorkerPool(1) as pool:
+        records = []
+        pool.run([], 60.0, records.append)
+        assert pool.pool == []  # no task: no worker started
+        task = {"kind": "expert", "run_id": "x", "family": "f", "variant": 0, "scenario": "/nonexistent.yaml",
+                "overrides": {}, "suite_seed": 0, "suite_dir": "/tmp", "cwd": "/tmp"}
+        pool.run([task], 60.0, records.append)
+        first = pool.pool[0]
+        pool.run([task], 60.0, records.append)
+        assert pool.pool[0] is first  # the same process ran the second batch
+        first.proc.kill()
+        first.proc.join(5)
+        pool.run([task], 60.0, records.append)
+        assert pool.pool[0] is not first and pool.pool[0].proc.is_alive()
+    assert [r["status"] for r in records] == ["error"] * 3  # the missing file, a run error each time
+    assert all(r["error_kind"] == "run" for r in records)
