@@ -231,7 +231,7 @@ def test_promote_writes_each_distinct_failure_once_as_a_fixed_scenario(searched,
     monkeypatch.chdir(ROOT)
     s = json.loads(_json(searched))
     files = promote(searched, tmp_path / "regressions")
-    assert [f.name for f in files] == [f"search_cut_in_s{SEARCH['seed']}_{d['id']}_{d['reason']}.yaml" for d in s["distinct"]]
+    assert [f.name for f in files] == [f"search_cut_in_tpe{SEARCH['seed']}_{d['id']}_{d['reason']}.yaml" for d in s["distinct"]]
     for f, d in zip(files, s["distinct"]):
         text = f.read_text()
         assert str(ROOT) not in text and "tests/scenarios/search_cut_in.yaml" in text

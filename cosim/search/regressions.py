@@ -2,8 +2,8 @@
 
 ``promote(search_dir, dest)`` copies the representative of every distinct failure of a finished
 search (search.json's ``distinct``; ``found/<id>.yaml``, the drawn values fixed) into ``dest`` as
-``<scenario>_s<seed>_<id>_<reason>.yaml``; the seed keeps searches of one scenario with other
-seeds apart. The header's absolute scenario path is written relative to the working directory
+``<scenario>_<sampler><seed>_<id>_<reason>.yaml``; the sampler and seed keep searches of one
+scenario apart (a search and its random baseline number their trials alike). The header's absolute scenario path is written relative to the working directory
 when it lies below it, so the file reads the same on another checkout. Existing files are kept
 (a file of that name is the same trial of the same search).
 """
@@ -36,7 +36,7 @@ def promote(search_dir: Path, dest: Path) -> list[Path]:
     dest.mkdir(parents=True, exist_ok=True)
     out = []
     for d in summary["distinct"]:
-        path = dest / f"{name}_s{cfg['seed']}_{d['id']}_{d['reason']}.yaml"
+        path = dest / f"{name}_{cfg['sampler']}{cfg['seed']}_{d['id']}_{d['reason']}.yaml"
         if not path.exists():
             path.write_text((search_dir / d["yaml"]).read_text().replace(scenario, shown, 1))
         out.append(path)

@@ -29,3 +29,41 @@ families:
   - {scenario: ../regressions/cut_in_t0033_ttc.yaml, variants: 1}
   - {scenario: ../regressions/cut_in_t0035_no_safe_proposal.yaml, variants: 1}
   - {scenario: ../regressions/cut_in_t0039_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0006_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0013_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0015_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0016_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0024_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0027_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0030_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0033_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0034_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0035_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0042_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0045_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0047_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0050_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0051_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0052_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0053_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0063_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0076_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0086_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0099_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0115_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0125_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0144_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0147_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0149_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0154_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0159_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0186_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0189_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_tpe0_t0191_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_random0_t0015_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_random0_t0064_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_random0_t0082_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_random0_t0083_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_random0_t0101_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_random0_t0140_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/cut_in_random0_t0157_no_safe_proposal.yaml, variants: 1}
