@@ -1,7 +1,7 @@
 # The nightly stress suite: randomized variants of every scenario family for DriveIRL with and
-# without its safety filter, IDM, constant speed and PDM-Closed, and the regression scenarios
-# (scenarios/regressions/: failures cosim search found) once each (930 runs, at most 50,850
-# simulated s: an estimated 85-100 min on 2 cores from docs/suite.md's throughput, not re-measured); .github/workflows/nightly.yml runs it on a
+# without its safety filter, IDM, constant speed and PDM-Closed, and the 135 regression scenarios
+# (scenarios/regressions/: failures cosim search found) once each (1,530 runs; not yet run in full
+# on the 2-core VM: docs/performance.md); .github/workflows/nightly.yml runs it on a
 # schedule and publishes the report. Compare with the previous night: --compare PREV/summary.json
 name: nightly
 seed: 2026
@@ -82,3 +82,85 @@ families:
   - {scenario: ../regressions/cut_in_random0_t0101_no_safe_proposal.yaml, variants: 1}
   - {scenario: ../regressions/cut_in_random0_t0140_no_safe_proposal.yaml, variants: 1}
   - {scenario: ../regressions/cut_in_random0_t0157_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0006_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0016_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0018_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0020_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0022_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0023_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0024_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0025_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0026_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0032_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0034_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0046_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0053_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0054_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0056_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0057_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0059_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0060_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0064_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0073_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0092_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0094_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0096_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0100_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0106_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0108_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0109_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0114_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0119_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0120_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0128_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0135_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0140_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0141_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0145_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0147_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0151_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0159_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0165_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0166_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0170_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0173_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0174_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0177_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0178_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0185_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0190_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0192_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_tpe0_t0199_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0007_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0011_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0017_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0018_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0020_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0026_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0031_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0036_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0043_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0050_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0054_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0064_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0066_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0096_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0104_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0105_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0107_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0112_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0115_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0117_hard_brake.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0122_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0136_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0142_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0154_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0155_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0156_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0162_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0167_ttc.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0173_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0177_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0187_crosswalk_yield.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0191_no_safe_proposal.yaml, variants: 1}
+  - {scenario: ../regressions/pedestrian_crossing_random0_t0195_crosswalk_yield.yaml, variants: 1}
