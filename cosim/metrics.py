@@ -163,6 +163,11 @@ def _half_diagonals(log: RunLog) -> np.ndarray:
     return 0.5 * math.hypot(log.ego_length, log.ego_width) + 0.5 * np.hypot(log.agents_length, log.agents_width)
 
 
+def _velocity(yaw: np.ndarray, v: np.ndarray) -> np.ndarray:
+    """(P, 2) [m/s] velocity vectors along the headings yaw (P,) [rad] at speeds v (P,)."""
+    return np.stack([np.cos(yaw), np.sin(yaw)], -1) * np.asarray(v, float)[:, None]
+
+
 def own_steps(log: RunLog, expert_run: bool) -> np.ndarray:
     """(T,) bool: the steps the driver under test drove into (every step of an expert run). A
     step's state is the result of the step before, so it is the planner's when the step before
@@ -244,8 +249,7 @@ def _ttc_pairs(log: RunLog, horizon_s: float = TTC_HORIZON_S, step_s: float = TT
     # exact too: the centres move in straight lines, so their closest approach within the horizon
     # is closed-form; farther than both half-diagonals, no projected sample can touch
     r = log.agents_xy[ti, ni] - log.ego_xy[ti]  # (P, 2) [m]
-    vel = lambda yaw, v: np.stack([np.cos(yaw), np.sin(yaw)], -1) * np.asarray(v, float)[:, None]  # noqa: E731
-    w = vel(log.agents_yaw[ti, ni], log.agents_v[ti, ni]) - vel(log.ego_yaw[ti], log.ego_v[ti])  # (P, 2) [m/s]
+    w = _velocity(log.agents_yaw[ti, ni], log.agents_v[ti, ni]) - _velocity(log.ego_yaw[ti], log.ego_v[ti])  # (P, 2) [m/s]
     ww = np.einsum("pi,pi->p", w, w)
     tau = np.clip(-np.einsum("pi,pi->p", r, w) / np.where(ww > 0.0, ww, 1.0), 0.0, tk[-1])
     closest = np.hypot(r[:, 0] + w[:, 0] * tau, r[:, 1] + w[:, 1] * tau)
