@@ -243,7 +243,8 @@ def _ttc_pairs(log: RunLog, horizon_s: float = TTC_HORIZON_S, step_s: float = TT
     cand = agents_ahead(log) & (log.ego_v > moving_speed_mps)[:, None]  # (T, N)
     # exact pre-filter (a necessary condition for any overlap within the horizon): the centres
     # are at most (v_ego + |v_agent|) * horizon + both half-diagonals apart
-    reach = (log.ego_v[:, None] + np.abs(log.agents_v)) * tk[-1] + _half_diagonals(log)
+    half = _half_diagonals(log)  # (T, N) [m]
+    reach = (log.ego_v[:, None] + np.abs(log.agents_v)) * tk[-1] + half
     cand &= np.where(cand, _centre_distance(log), np.inf) <= reach
     ti, ni = np.nonzero(cand)  # candidate (step, agent) pairs, P of them
     # exact too: the centres move in straight lines, so their closest approach within the horizon
@@ -253,7 +254,7 @@ def _ttc_pairs(log: RunLog, horizon_s: float = TTC_HORIZON_S, step_s: float = TT
     ww = np.einsum("pi,pi->p", w, w)
     tau = np.clip(-np.einsum("pi,pi->p", r, w) / np.where(ww > 0.0, ww, 1.0), 0.0, tk[-1])
     closest = np.hypot(r[:, 0] + w[:, 0] * tau, r[:, 1] + w[:, 1] * tau)
-    near = closest <= _half_diagonals(log)[ti, ni] + CONTACT_SLACK_M
+    near = closest <= half[ti, ni] + CONTACT_SLACK_M
     ti, ni = ti[near], ni[near]
     if ti.size == 0:
         return none

@@ -29,10 +29,7 @@ def promote(search_dir: Path, dest: Path) -> list[Path]:
         raise SearchError(f"{search_dir}: not a finished cosim search folder ({err})") from None
     name = str(cfg["tree"].get("name", Path(cfg["scenario"]).stem))
     scenario = str(cfg["scenario"])
-    try:
-        shown = os.path.relpath(scenario) if Path(scenario).resolve().is_relative_to(Path.cwd().resolve()) else scenario
-    except ValueError:  # another drive
-        shown = scenario
+    shown = os.path.relpath(scenario) if Path(scenario).resolve().is_relative_to(Path.cwd().resolve()) else scenario
     dest.mkdir(parents=True, exist_ok=True)
     out = []
     for d in summary["distinct"]:
