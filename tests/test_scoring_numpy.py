@@ -12,7 +12,7 @@ from driveirl.planning.model import load_checkpoint, save_checkpoint, untrained_
 from driveirl.planning.planner import DriveIRLPlanner
 from driveirl.planning.scoring import NumpyScorer, supports
 
-TOL = 1e-5
+TOL = 1e-5  # against the float64 model: torch's own float32 scores are up to ~6e-6 off it
 
 
 @pytest.fixture(autouse=True, scope="module")
@@ -50,11 +50,19 @@ def torch_scores(model, feats) -> np.ndarray:
         return model(feats).double().numpy()
 
 
+def exact_scores(model, feats) -> np.ndarray:
+    """The same network in float64: the function both float32 paths round."""
+    with torch.no_grad():
+        return copy.deepcopy(model).double()({n: x.double() for n, x in feats.items()}).numpy()
+
+
 def assert_matches(model, feats):
+    """The numpy scorer is as close to the exact function as torch's float32 model is."""
     got = NumpyScorer.from_model(model)(feats)
-    want = torch_scores(model, feats)
+    want = exact_scores(model, feats)
     assert got.dtype == np.float64 and got.shape == want.shape
     assert np.abs(got - want).max(initial=0.0) < TOL
+    assert np.abs(torch_scores(model, feats) - want).max(initial=0.0) < TOL
 
 
 @pytest.mark.skipif(default_checkpoint_path() is None, reason="no shipped checkpoint")
@@ -87,9 +95,7 @@ def test_float64_is_the_same_function(mcfg):
     model = trained_looking(mcfg, FeatureConfig())
     feats = random_features(model.feature_cfg, 25, seed=6)
     got = NumpyScorer.from_model(model, np.float64)(feats)
-    with torch.no_grad():
-        want = copy.deepcopy(model).double()({n: x.double() for n, x in feats.items()}).numpy()
-    assert np.abs(got - want).max() < 1e-11
+    assert np.abs(got - exact_scores(model, feats)).max() < 1e-11
 
 
 def test_rows_sharing_their_first_steps_and_identical_rows():
@@ -129,6 +135,6 @@ def test_planner_scores_with_numpy():
     assert isinstance(planner._numpy_scorer, NumpyScorer)
     feats = random_features(planner.feature_cfg, 20, seed=5)
     got = planner._score(feats, None)
-    assert np.abs(got - torch_scores(planner.model, feats)).max() < TOL
+    assert np.abs(got - exact_scores(planner.model, feats)).max() < TOL
     numpy_feats = {n: x.numpy() for n, x in feats.items()}  # arrays as well as tensors
     np.testing.assert_array_equal(planner._score(numpy_feats, None), got)

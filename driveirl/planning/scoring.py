@@ -40,6 +40,7 @@ from threadpoolctl import threadpool_limits
 
 from driveirl.planning.checkpoint import BN_EPS, ModelConfig
 from driveirl.planning.features import FeatureConfig
+from driveirl.planning.jit import exp_inplace, njit
 
 
 def limit_blas_threads(n: int) -> None:
@@ -218,23 +219,8 @@ class NumpyScorer:
 
     def _step(self, xz: np.ndarray, h: np.ndarray, c: np.ndarray) -> None:
         """One LSTM step of n features in place on (h, 1) (n, H + 1, b) and the half cell state
-        c / 2 (n, H, b); sigmoid(z) = 1 / (1 + exp(-z)) and tanh(z) = 2 sigmoid(2 z) - 1 for the
-        gates (the signs and factors are in the weights); xz (n, 4H, b)."""
-        H = c.shape[1]
-        u = np.matmul(self.w_hb[:len(h)], h)
-        u += xz
-        np.exp(u, out=u)
-        u += 1.0
-        np.reciprocal(u, out=u)  # i, f, o, sigmoid(2 z_g) = (1 + g) / 2
-        i, f, o, g = u[:, :H], u[:, H:2 * H], u[:, 2 * H:3 * H], u[:, 3 * H:]
-        g -= 0.5
-        g *= i
-        c *= f
-        c += g  # c / 2 = f c / 2 + i g / 2
-        h = h[:, :H]
-        np.multiply(c, 2.0, out=h)
-        np.tanh(h, out=h)
-        h *= o
+        c / 2 (n, H, b); xz (n, 4H, b): the recurrent matmul here, the rest in ``_lstm_cell``."""
+        _lstm_cell(np.matmul(self.w_hb[:len(h)], h), xz, c, h)
 
     def _embed(self, h: np.ndarray) -> np.ndarray:
         """Attention embeddings e_i = ReLU(h_i W_ff + b), then e_i's query channels, from (h, 1)
@@ -266,3 +252,50 @@ class NumpyScorer:
             i = np.arange(F)
             pre += ge[i, :, F * H + H + i].T  # e_i . head_i
         return pre
+
+
+@njit
+def _lstm_cell(u, xz, c, h):
+    """The gates and the cell update of one LSTM step, fused (one pass instead of ten numpy
+    calls): u (n, 4H, b) the recurrent pre-activations, plus xz; then i, f, o = 1 / (1 + exp(u))
+    and sigmoid(2 z_g) = (1 + g) / 2 likewise (the signs and factors are in the weights),
+    c / 2 <- f c / 2 + i g / 2 and h = o tanh(c) (``_tanh``, from exp(4 c / 2))."""
+    n, H4, b = u.shape
+    H = H4 // 4
+    for k in range(n):
+        for j in range(H4):
+            for r in range(b):
+                u[k, j, r] += xz[k, j, r]
+    exp_inplace(u)
+    e = np.empty_like(c)
+    one, half = np.float32(1.0), np.float32(0.5)
+    for k in range(n):
+        for j in range(H):
+            for r in range(b):
+                i = one / (one + u[k, j, r])
+                f = one / (one + u[k, H + j, r])
+                g = one / (one + u[k, 3 * H + j, r]) - half
+                cn = c[k, j, r] * f + g * i
+                c[k, j, r] = cn
+                e[k, j, r] = np.float32(4.0) * cn
+    exp_inplace(e)
+    exact = c.itemsize != 4  # float64, the reference mode: libm's tanh
+    for k in range(n):
+        for j in range(H):
+            for r in range(b):
+                x = c[k, j, r] * np.float32(2.0)
+                t = np.tanh(x) if exact else _tanh(x, e[k, j, r])
+                h[k, j, r] = t / (one + u[k, 2 * H + j, r])
+
+
+@njit
+def _tanh(x, e2x):
+    """tanh(x) given exp(2 x): 1 - 2 / (1 + exp(2 x)) where |x| >= 0.625, and below it Cephes'
+    tanhf polynomial (x + x^3 P(x^2), accurate to float32 rounding; the first form loses the
+    relative accuracy of small values). Both are computed: a select, so that loops vectorise."""
+    z = x * x
+    small = x + x * z * ((((np.float32(-5.70498872745e-3) * z + np.float32(2.06390887954e-2)) * z
+                           - np.float32(5.37397155531e-2)) * z + np.float32(1.33314422036e-1)) * z
+                         - np.float32(3.33332819422e-1))
+    big = np.float32(1.0) - np.float32(2.0) / (np.float32(1.0) + e2x)
+    return small if abs(x) < np.float32(0.625) else big
