@@ -228,10 +228,32 @@ def test_idm_free_road_stopped_and_closing_on_the_ego():
     np.testing.assert_allclose(np.diff(D, axis=0), 0.1 * (V[1:] + V[:-1]))  # trapezoidal distance
 
 
-@pytest.mark.parametrize("M", [1, 3, 8, 16])
-def test_idm_on_python_floats_is_numpys_bit_for_bit(M, monkeypatch):
-    """Few vehicles run on Python floats (_idm_scalar): the same D and V as the numpy loop."""
-    import driveirl.planning.prediction as pr
+def numpy_idm(g0, lead, v0, v_des, a_hi, ego_v, dt, n, cfg):
+    """The numpy loop the compiled IDM replaced (issue 19), vectorised over vehicles."""
+    M = v0.size
+    D, V = np.empty((n + 1, M + 1)), np.empty((n + 1, M + 1))  # column M: the ego
+    D[:, M] = ego_v * dt * np.arange(n + 1)
+    V[:, M] = ego_v
+    D[0, :M] = 0.0
+    V[0, :M] = v0
+    inv_vdes = 1.0 / v_des
+    inv_sqrt_ab = 1.0 / (2.0 * np.sqrt(cfg.accel_max * cfg.decel_comfort))
+    for k in range(n):
+        d, v = D[k, :M], V[k, :M]
+        gap = np.maximum(D[k].take(lead) + g0 - d, 0.1)
+        q = np.maximum(((v - V[k].take(lead)) * inv_sqrt_ab + cfg.time_headway) * v, 0.0)
+        q = (q + cfg.min_gap) / gap
+        acc = (v * inv_vdes) ** 2
+        acc = acc * acc
+        acc = np.minimum(np.maximum((1.0 - acc - q * q) * cfg.accel_max, -cfg.decel_max), a_hi)
+        V[k + 1, :M] = np.maximum(acc * dt + v, 0.0)
+        D[k + 1, :M] = (v + V[k + 1, :M]) * (0.5 * dt) + d
+    return D[:, :M], V[:, :M]
+
+
+@pytest.mark.parametrize("M", [1, 3, 8, 16, 40])
+def test_compiled_idm_is_the_numpy_loop_bit_for_bit(M):
+    from driveirl.planning.prediction import _idm
 
     cfg = PredictionConfig()
     rng = np.random.default_rng(M)
@@ -240,9 +262,6 @@ def test_idm_on_python_floats_is_numpys_bit_for_bit(M, monkeypatch):
     lead = np.array([rng.choice([j for j in range(M + 1) if j != i]) for i in range(M)])
     a_hi = np.where(v0 < 0.5, 0.0, cfg.accel_max)
     args = (g0, lead, v0, rng.uniform(8.0, 20.0, M), a_hi, 7.5, 0.2, 40, cfg)
-    fast = pr._idm(*args)
-    monkeypatch.setattr(pr, "SCALAR_IDM_MAX", -1)  # force the numpy loop
-    slow = pr._idm(*args)
-    for a, b in zip(fast, slow):
+    for a, b in zip(_idm(*args), numpy_idm(*args)):
         assert a.shape == b.shape == (41, M)
         np.testing.assert_array_equal(a, b)

@@ -35,6 +35,7 @@ import numpy as np
 
 from driveirl.api import AgentKind, Agents, EgoState, MapContext
 from driveirl.geometry import project_to_polylines
+from driveirl.planning.jit import njit
 from driveirl.planning.proposals import PredictedAgents
 
 
@@ -334,85 +335,39 @@ def _predict_lane_vehicles(agents, map, t, cfg, ego, cache, idx, xy, yaw, v):
     v[idx] = V
 
 
-SCALAR_IDM_MAX = 16  # up to this many vehicles the IDM runs on Python floats (numpy's per-call cost dominates)
-
-
 def _idm(g0, lead, v0, v_des, a_hi, ego_v: float, dt: float, n: int, cfg: PredictionConfig):
-    """IDM along the own paths, vectorised over M vehicles: distance travelled D and speed V,
-    each (n + 1, M) [m, m/s] at steps of dt [s] (semi-implicit: trapezoidal distance). Vehicle i
-    starts at v0[i] [m/s] with bumper gap g0[i] [m] to its leader lead[i]: another vehicle, or M
-    for the ego at constant speed ego_v [m/s]. v_des (M,) [m/s] desired speeds, a_hi (M,)
-    [m/s^2] acceleration caps. A few vehicles (the usual case) go through ``_idm_scalar``: the
-    same operations in the same order, bit for bit (a test)."""
-    M = v0.size
-    if M <= SCALAR_IDM_MAX:
-        return _idm_scalar(g0, lead, v0, v_des, a_hi, ego_v, dt, n, cfg)
-    D, V = np.empty((n + 1, M + 1)), np.empty((n + 1, M + 1))  # column M: the ego
-    D[:, M] = ego_v * dt * np.arange(n + 1)
-    V[:, M] = ego_v
-    D[0, :M] = 0.0
-    V[0, :M] = v0
-    inv_vdes = 1.0 / v_des
-    inv_sqrt_ab = 1.0 / (2.0 * np.sqrt(cfg.accel_max * cfg.decel_comfort))
-    a_max, s0_min, hw, lo, half_dt = cfg.accel_max, cfg.min_gap, cfg.time_headway, -cfg.decel_max, 0.5 * dt
-    for k in range(n):
-        d, v, d1, v1 = D[k, :M], V[k, :M], D[k + 1, :M], V[k + 1, :M]
-        gap = D[k].take(lead)
-        gap += g0
-        gap -= d
-        np.maximum(gap, 0.1, out=gap)
-        q = v - V[k].take(lead)  # -> (s* / gap)^2
-        q *= inv_sqrt_ab
-        q += hw
-        q *= v
-        np.maximum(q, 0.0, out=q)
-        q += s0_min
-        q /= gap
-        q *= q
-        acc = v * inv_vdes
-        acc *= acc
-        acc *= acc
-        np.subtract(1.0, acc, out=acc)
-        acc -= q
-        acc *= a_max
-        np.minimum(np.maximum(acc, lo, out=acc), a_hi, out=acc)
-        np.multiply(acc, dt, out=v1)
-        v1 += v
-        np.maximum(v1, 0.0, out=v1)
-        np.add(v, v1, out=d1)
-        d1 *= half_dt
-        d1 += d
-    return D[:, :M], V[:, :M]
-
-
-def _idm_scalar(g0, lead, v0, v_des, a_hi, ego_v: float, dt: float, n: int, cfg: PredictionConfig):
-    """``_idm`` on Python floats, one vehicle at a time per step (no numpy call per operation)."""
-    M = v0.size
-    g0, lead, a_hi = g0.tolist(), lead.tolist(), a_hi.tolist()
-    inv_vdes = (1.0 / v_des).tolist()
+    """IDM along the own paths for M vehicles: distance travelled D and speed V, each (n + 1, M)
+    [m, m/s] at steps of dt [s] (semi-implicit: trapezoidal distance). Vehicle i starts at
+    v0[i] [m/s] with bumper gap g0[i] [m] to its leader lead[i]: another vehicle, or M for the
+    ego at constant speed ego_v [m/s]. v_des (M,) [m/s] desired speeds, a_hi (M,) [m/s^2]
+    acceleration caps. Compiled (``_idm_steps``); the same operations in the same order as the
+    numpy loop it replaced, bit for bit (a test)."""
     inv_sqrt_ab = float(1.0 / (2.0 * np.sqrt(cfg.accel_max * cfg.decel_comfort)))
-    a_max, s0_min, hw, lo, half_dt = cfg.accel_max, cfg.min_gap, cfg.time_headway, -cfg.decel_max, 0.5 * dt
-    ego_step = ego_v * dt
-    d, v = [0.0] * M, v0.tolist()
-    D, V = [d], [v]
-    rows = range(M)
+    return _idm_steps(np.asarray(g0, float), np.asarray(lead, np.int64), np.asarray(v0, float),
+                      1.0 / np.asarray(v_des, float), np.asarray(a_hi, float), float(ego_v),
+                      float(dt), int(n), float(cfg.accel_max), float(cfg.min_gap),
+                      float(cfg.time_headway), -float(cfg.decel_max), inv_sqrt_ab)
+
+
+@njit
+def _idm_steps(g0, lead, v0, inv_vdes, a_hi, ego_v, dt, n, a_max, s0_min, hw, lo, inv_sqrt_ab):
+    M = v0.size
+    D, V = np.empty((n + 1, M)), np.empty((n + 1, M))
+    D[0], V[0] = 0.0, v0
+    ego_step, half_dt = ego_v * dt, 0.5 * dt
     for k in range(n):
-        d_all, v_all = d + [ego_step * k], v + [ego_v]  # column M: the ego
-        d1, v1 = [0.0] * M, [0.0] * M
-        for i in rows:
-            vi, j = v[i], lead[i]
-            gap = max(d_all[j] + g0[i] - d[i], 0.1)
-            q = max(((vi - v_all[j]) * inv_sqrt_ab + hw) * vi, 0.0)
+        for i in range(M):
+            vi, j = V[k, i], lead[i]
+            d_lead = ego_step * k if j == M else D[k, j]
+            v_lead = ego_v if j == M else V[k, j]
+            gap = max(d_lead + g0[i] - D[k, i], 0.1)
+            q = max(((vi - v_lead) * inv_sqrt_ab + hw) * vi, 0.0)
             q = (q + s0_min) / gap
             acc = vi * inv_vdes[i]
             acc *= acc
             acc *= acc
             acc = min(max((1.0 - acc - q * q) * a_max, lo), a_hi[i])
             vn = max(acc * dt + vi, 0.0)
-            v1[i] = vn
-            d1[i] = (vi + vn) * half_dt + d[i]
-        d, v = d1, v1
-        D.append(d)
-        V.append(v)
-    return np.array(D).reshape(n + 1, M), np.array(V).reshape(n + 1, M)
-
+            V[k + 1, i] = vn
+            D[k + 1, i] = (vi + vn) * half_dt + D[k, i]
+    return D, V
