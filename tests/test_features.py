@@ -436,15 +436,18 @@ def test_off_grid_sample_times_interpolate():
     np.testing.assert_allclose(out["ttc"][0, :, 0], [1.32, 1.12, 0.92, 0.52, 0.0, 4.0], atol=1e-9)
 
 
-def test_unique_and_on_grid_sampling_helpers():
+def test_on_grid_sampling_helpers():
     from driveirl.planning.timegrid import interp_weights, sample
-    from driveirl.planning.ttc_feature import unique_sorted
 
-    x = np.random.default_rng(0).integers(0, 50, 300)
-    np.testing.assert_array_equal(unique_sorted(x), np.unique(x))
     t = np.arange(81) * 0.1
     arr = np.random.default_rng(1).normal(size=(4, 81))
     for times in ((1.0, 2.0, 6.0), (0.25, 1.0)):  # on the grid (no interpolation) and off it
         i0, w = interp_weights(t, np.asarray(times))
         ref = arr[:, i0] + w[None] * (arr[:, i0 + 1] - arr[:, i0])
         np.testing.assert_array_equal(sample(arr, i0, w), ref)
+
+
+def test_config_from_an_older_checkpoint_drops_retired_keys():
+    d = FeatureConfig().to_dict()
+    d["ttc_group_size"] = 16  # what checkpoints saved before the TTC search was compiled
+    assert FeatureConfig.from_dict(d) == FeatureConfig()

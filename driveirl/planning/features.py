@@ -106,6 +106,11 @@ def _grid(start: float, stop: float, step: float) -> tuple[float, ...]:
     return tuple(round(start + i * step, 6) for i in range(n + 1))
 
 
+# settings older checkpoints carry that no longer change anything: the TTC search's proposal
+# groups went with its numpy version (issue 19)
+RETIRED_KEYS = frozenset({"ttc_group_size"})
+
+
 @dataclass(frozen=True)
 class FeatureConfig:
     """What the features compute. Times are relative to now [s]."""
@@ -114,8 +119,7 @@ class FeatureConfig:
     # TTC
     ttc_times: tuple[float, ...] = (0.2, 0.4, 0.6, 1.0, 2.0, 4.0)  # [s] sample times t_k
     ttc_saturation: float = 4.0  # [s] search window (0, sat]; value when no collision
-    ttc_prune_margin: float = 0.1  # [m] slack of the far-agent pruning
-    ttc_group_size: int = 16  # proposals per pruning group
+    ttc_prune_margin: float = 0.1  # [m] slack of the bounds test that skips far pairs
     ttc_search_dt: float = 0.2  # [s] step of the collision search (a multiple of the grid dt)
     # ACCInfo
     sample_times: tuple[float, ...] = _grid(1.0, 6.0, 1.0)  # [s] ACCInfo, SpeedLimit
@@ -169,7 +173,9 @@ class FeatureConfig:
 
     @staticmethod
     def from_dict(d: dict) -> "FeatureConfig":
-        return FeatureConfig(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in d.items()})
+        """From ``to_dict``'s output (a checkpoint's); keys of retired settings are dropped."""
+        return FeatureConfig(**{k: (tuple(v) if isinstance(v, list) else v) for k, v in d.items()
+                                if k not in RETIRED_KEYS})
 
 
 # ----------------------------------------------------------------------------- history
