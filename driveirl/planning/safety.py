@@ -73,12 +73,13 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from driveirl.planning.ahead import ahead_gaps
-from driveirl.geometry import wrap_angle
+from driveirl.planning.jit import njit
 from driveirl.planning.near import Near, near
 from driveirl.api import AgentKind
 from driveirl.planning.proposals import PredictedAgents, ProposalSet
 
 
+_TWO_PI = 2.0 * np.pi
 CREEP_SPEED = 1e-3  # [m/s] slower than this an ego counts as standing whatever its acceleration
 
 
@@ -121,33 +122,52 @@ def along_rows(sq: np.ndarray, sp: np.ndarray, xy: np.ndarray, yaw: np.ndarray,
     """Poses at distances sq (U, Q) along sampled paths: sp (U, K) non-decreasing distance, xy
     (R, K, 2), yaw (R, K); path r is sampled at sp[rows[r]] and queried at sq[rows[r]] (rows
     (R,) int, default: r). Linear in position, shortest way in yaw; clamped to the ends.
-    Returns xy (R, Q, 2), yaw (R, Q). One searchsorted over the U rows of sp (offset so that
-    they do not interleave), then the weights from the rows themselves."""
-    U, K = sp.shape
-    Q = sq.shape[1]
-    span = float(sp[:, -1].max() - sp[:, 0].min()) + 10.0
-    off = (np.arange(U) * span)[:, None]
-    q = np.minimum(np.maximum(sq, sp[:, :1]), sp[:, -1:])
-    j = np.searchsorted((sp + off).ravel(), (q + off).ravel(), side="right") - 1
-    base = np.repeat(np.arange(U) * K, Q)
-    j = np.minimum(np.maximum(j, base), base + (K - 2))
-    x0 = sp.ravel().take(j)
-    den = sp.ravel().take(j + 1) - x0
-    ok = den > 1e-12
-    w = np.where(ok, (q.ravel() - x0) / np.where(ok, den, 1.0), 0.0)
-    w = np.minimum(np.maximum(w, 0.0), 1.0).reshape(U, Q)
-    j = (j - base).reshape(U, Q)  # index within the row
-    if rows is not None:
-        j, w = j[rows], w[rows]
-    j = j + (np.arange(j.shape[0]) * K)[:, None]
-    fxy = np.ascontiguousarray(xy).ravel()
-    out = np.empty(j.shape + (2,))
-    for i in (0, 1):  # x, y
-        c0 = fxy.take(2 * j + i)
-        out[..., i] = c0 + w * (fxy.take(2 * j + (2 + i)) - c0)
-    fyaw = np.ascontiguousarray(yaw).ravel()
-    h_0 = fyaw.take(j)
-    return out, wrap_angle(h_0 + w * wrap_angle(fyaw.take(j + 1) - h_0))
+    Returns xy (R, Q, 2), yaw (R, Q). Compiled (``_along``): a binary search per query."""
+    R, Q = len(xy), sq.shape[1]
+    rows = np.arange(R) if rows is None else np.asarray(rows, np.int64)
+    out_xy, out_yaw = np.empty((R, Q, 2)), np.empty((R, Q))
+    _along(np.asarray(sq, float), np.asarray(sp, float), np.asarray(xy, float),
+           np.asarray(yaw, float), rows, out_xy, out_yaw)
+    return out_xy, out_yaw
+
+
+@njit
+def _wrap(a):
+    """``geometry.wrap_angle`` of one value, bit for bit."""
+    y = a + np.pi
+    if not (-_TWO_PI <= y < 2.0 * _TWO_PI):
+        return y % _TWO_PI - np.pi
+    if y >= _TWO_PI:
+        y -= _TWO_PI
+    if y < 0.0:
+        y += _TWO_PI
+    return y - np.pi
+
+
+@njit
+def _along(sq, sp, xy, yaw, rows, out_xy, out_yaw):
+    R, Q = out_yaw.shape
+    K = sp.shape[1]
+    for r in range(R):
+        u = rows[r]
+        for i in range(Q):
+            q = min(max(sq[u, i], sp[u, 0]), sp[u, K - 1])
+            lo, hi = 0, K  # searchsorted(side="right"): the first sample beyond q
+            while lo < hi:
+                mid = (lo + hi) // 2
+                if sp[u, mid] <= q:
+                    lo = mid + 1
+                else:
+                    hi = mid
+            j = min(max(lo - 1, 0), max(K - 2, 0))
+            k = min(j + 1, K - 1)
+            den = sp[u, k] - sp[u, j]
+            w = (q - sp[u, j]) / den if den > 1e-12 else 0.0
+            w = min(max(w, 0.0), 1.0)
+            for c in range(2):
+                out_xy[r, i, c] = xy[r, j, c] + w * (xy[r, k, c] - xy[r, j, c])
+            h_0 = yaw[r, j]
+            out_yaw[r, i] = _wrap(h_0 + w * _wrap(yaw[r, k] - h_0))
 
 
 def speed_profiles(proposals: ProposalSet) -> tuple[np.ndarray, np.ndarray]:
