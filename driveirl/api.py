@@ -134,7 +134,7 @@ class PlannerInput:
     agents: Agents
     map: MapContext
     route: Route
-    ego_history: tuple[EgoState, ...] = ()  # past ego states, oldest first, ~1 s, excl. current
+    ego_history: tuple[EgoState, ...] = ()  # past ego states, oldest first, history_of(planner) s, excl. current
     agents_history: tuple[Agents, ...] = ()  # matching past agents
 
 
@@ -196,9 +196,19 @@ def as_config(cls, value, name: str):
     return cls(**value)
 
 
+DEFAULT_HISTORY_S = 1.0  # [s] of past ego states and agents a planner gets unless it asks for more
+
+
+def history_of(planner) -> float:
+    """[s] of past a planner's inputs carry: its optional ``history_s`` attribute, at least
+    ``DEFAULT_HISTORY_S`` (None, the expert driving: the default)."""
+    return max(float(getattr(planner, "history_s", DEFAULT_HISTORY_S)), DEFAULT_HISTORY_S)
+
+
 @runtime_checkable
 class Planner(Protocol):
-    """What the harness calls. ``reset`` once per run, ``plan`` at every planning step."""
+    """What the harness calls. ``reset`` once per run, ``plan`` at every planning step. A planner
+    that reads more than ``DEFAULT_HISTORY_S`` of the past says so in a ``history_s`` attribute."""
 
     name: str
 

@@ -38,7 +38,7 @@ from cosim.sumo.convert import front_to_centre
 from cosim.sumo.mapping import build_route, load_net_map, route_edges
 from cosim.closed_loop.takeover import StepSnapshot, TakeoverMonitor
 from cosim.closed_loop.yielding import crosswalk_yield_record
-from driveirl.api import EgoState, Planner, PlannerInput, PlanResult, Signal
+from driveirl.api import EgoState, Planner, PlannerInput, PlanResult, Signal, history_of
 from driveirl.geometry import box_corners, interpolate_polyline
 from driveirl.registry import make_planner
 from driveirl.geometry import RouteProjector
@@ -46,7 +46,6 @@ from driveirl.runlog import LOG_VERSION, MODE_EXPERT, MODE_PLANNER, PLAN_T_S, PR
 
 EXPERT = "expert"
 PLAN_LOG_H = 81  # plan samples kept per planning step (8 s at 0.1 s)
-HISTORY_S = 1.0  # [s] of past ego states and agents given to the planner
 MAX_SIGNALS = 4  # stop lines ahead kept per step
 PROPOSAL_LOG_S = 0.5  # [s] every proposal is logged at planning steps this far apart
 ROUTE_END_M = 8.0  # [m] the run ends this close to the route's end
@@ -124,7 +123,7 @@ def simulate(sc: Scenario, planner_name: str, planner_options: dict | None = Non
         events = EventEngine(sc, sim, files.meta, net_map.net)
         monitor = TakeoverMonitor(sc.takeover, dt) if external else None
         projector = RouteProjector(route)
-        hist = collections.deque(maxlen=int(round(HISTORY_S / sc.planner.replan_s)))
+        hist = collections.deque(maxlen=int(round(history_of(planner) / sc.planner.replan_s)))
         rows = collections.defaultdict(list)
         plan: PlanResult | None = None
         plan_ms: list[float] = []

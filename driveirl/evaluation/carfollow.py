@@ -3,7 +3,7 @@
 For every NGSIM I-80 pair (``driveirl.learning.data.ngsim``) a straight single-lane scene is built along
 +x: the ego starts as the real follower (position, speed and acceleration at the pair's first
 sample) and the real leader is replayed from the data as the only road user. The planner
-replans at 10 Hz over the whole pair, with 1 s of history in its ``PlannerInput``, and the ego
+replans at 10 Hz over the whole pair, with the planner's history (``api.history_of``, 1 s by default) in its ``PlannerInput``, and the ego
 **follows its plan exactly**: after each 0.1 s step the ego takes the plan's state at t + 0.1 s
 (linear interpolation of x, y, yaw, v, a). This is a 1-D car-following replay without any
 vehicle model or tracking controller (those live in the SUMO harness, cosim/closed_loop/ego.py), so the
@@ -36,12 +36,11 @@ from pathlib import Path
 import numpy as np
 
 from driveirl.api import (AgentKind, Agents, EgoState, Lane, MapContext, PlannerInput, Route,
-                          Trajectory)
+                          Trajectory, history_of)
 from driveirl.argtypes import int_at_least, json_object
 from driveirl.learning.data.ngsim import Pair, load_pairs, select_split
 
 DT_S = 0.1  # [s] replanning and replay step (the data's 10 Hz)
-HISTORY_S = 1.0  # [s] of past ego states and agents in each PlannerInput
 SPEED_LIMIT_MPS = 65 * 0.44704  # [m/s] 65 mph, the freeway's limit
 WIDTH_M = 1.8  # [m] both vehicles
 LANE_WIDTH_M = 3.7  # [m] a US freeway lane
@@ -141,7 +140,7 @@ def replay_pair(pair: Pair, planner, speed_limit_mps: float = SPEED_LIMIT_MPS,
         t_ref = np.r_[np.arange(n) * DT_S, (n - 1) * DT_S + ext]
         x_ref = np.r_[pair.x_follower, pair.x_follower[-1] + max(float(pair.v_follower[-1]), 0.0) * ext]
         planner.set_reference(t_ref, np.stack([x_ref - origin - lf / 2.0, np.zeros(len(t_ref))], -1))
-    hist: collections.deque = collections.deque(maxlen=int(round(HISTORY_S / DT_S)))
+    hist: collections.deque = collections.deque(maxlen=int(round(history_of(planner) / DT_S)))
     x_front = np.empty(n)
     v_sim = np.empty(n)
     plan_ms = []

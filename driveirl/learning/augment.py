@@ -9,7 +9,7 @@ from dataclasses import replace
 
 import numpy as np
 
-from driveirl.api import PlannerInput
+from driveirl.api import DEFAULT_HISTORY_S, PlannerInput
 from driveirl.geometry import wrap_angle
 
 AUG_NOISE = {"low": (1.2, 0.8, 0.1, 0.1), "high": (2.5, 1.5, 0.3, 0.2), "none": (0.0, 0.0, 0.0, 0.0)}
@@ -66,12 +66,12 @@ def perturb_accel(inp: PlannerInput, rng: np.random.Generator, max_mps2: float,
 ROLLOUT_DRAW = 1000  # draw index of a rollout sample in a shard's rows (pose draws are 0..K-1)
 
 
-def rollout_scenes(pair, demos, planner) -> list:
+def rollout_scenes(pair, demos, planner, history_s: float = DEFAULT_HISTORY_S) -> list:
     """The scene of each NGSIM window of ``pair`` with the ego where ``planner`` drives it.
 
     ``planner`` replays the whole pair in closed loop exactly as ``driveirl eval-cf`` does
-    (:func:`driveirl.evaluation.carfollow.replay_pair`); at each window's t0 the ego state and its 1 s
-    history are replaced by the rollout's (moved from eval-cf's frame to the log's, times
+    (:func:`driveirl.evaluation.carfollow.replay_pair`); at each window's t0 the ego state and its
+    ``history_s`` of history are replaced by the rollout's (moved from eval-cf's frame to the log's, times
     those of the demonstration), while the leader and the expert future stay the human's.
     """
     from driveirl.evaluation import carfollow
@@ -79,7 +79,7 @@ def rollout_scenes(pair, demos, planner) -> list:
     res = carfollow.replay_pair(pair, planner, keep_states=True)
     origin, _, _ = carfollow.scene(pair)
     states = res.ego_states
-    n_hist = int(round(carfollow.HISTORY_S / carfollow.DT_S))
+    n_hist = int(round(history_s / carfollow.DT_S))
     out = []
     for d in demos:
         k = int(d.k0)

@@ -53,7 +53,7 @@ def compute_shard(job: dict) -> dict:
     pred_cfg, safety_cfg = PredictionConfig(), SafetyConfig()
     log, ctx, junctions = _load_source_log(job)
     demos = windows(log, ctx, job["stride_s"], source=job["source"], scenario_id=job["scenario_id"],
-                    run_id=job["scenario_id"], junctions=junctions)
+                    run_id=job["scenario_id"], junctions=junctions, history_s=fcfg.history_needed_s)
     if job.get("keep") is not None:
         keep = set(job["keep"])
         demos = [d for d in demos if d.k0 in keep]
@@ -67,7 +67,8 @@ def compute_shard(job: dict) -> dict:
 
         pair = {p.pair_id: p for p in load_pairs(job.get("path"))}[job["pair_id"]]
         rolled = rollout_scenes(pair, demos, make_planner(job["rollout"]["planner"],
-                                                          job["rollout"].get("options")))
+                                                          job["rollout"].get("options")),
+                                fcfg.history_needed_s)
     feats: dict[str, list] = {}
     cand_l2 = []
     rows = []
@@ -286,7 +287,7 @@ def _resolve_keep(job: dict) -> dict:
     from driveirl.learning.data.demos import window_starts
 
     log, _, _ = _load_source_log(job)
-    ks = window_starts(log, job["stride_s"])
+    ks = window_starts(log, job["stride_s"], FeatureConfig.from_dict(job["features"]).history_needed_s)
     return dict(job, keep=_even_subset(ks, job["max_windows"]))
 
 

@@ -150,6 +150,11 @@ class FeatureConfig:
         if not self.enabled:
             raise ValueError("at least one feature must be enabled")
 
+    @property
+    def history_needed_s(self) -> float:
+        """[s] of ego history the features read (MaxJerk's window, PastCoupling's oldest time)."""
+        return round(max(self.history_s, -min(self.past_times, default=0.0)), 6)
+
     def without(self, name: str) -> "FeatureConfig":
         """The ablation "drop one feature"."""
         if name not in FEATURE_NAMES:

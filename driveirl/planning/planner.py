@@ -184,6 +184,11 @@ class DriveIRLPlanner:
             self._model, _ = load_checkpoint(self.checkpoint_path)
         return self._model
 
+    @property
+    def history_s(self) -> float:
+        """[s] of past the features read (``api.history_of``: what the harness keeps)."""
+        return self.feature_cfg.history_needed_s
+
     # -------------------------------------------------------------------------- protocol
     def reset(self, map: MapContext, route: Route) -> None:
         self.map, self.route = map, route

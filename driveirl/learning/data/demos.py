@@ -1,7 +1,7 @@
 """Expert demonstrations shared by every source (SUMO expert drives, NGSIM human followers).
 
 A :class:`Demonstration` is one training window: the scene the planner would have seen at
-``t0`` (a ``PlannerInput`` with 1 s of history at 10 Hz), the expert's actual future from t0
+``t0`` (a ``PlannerInput`` with 1 s of history at 10 Hz, or a feature config's ``history_needed_s``), the expert's actual future from t0
 (10 s at 0.1 s, index 0 = t0) and the paper's scenario tags (appendix "Scenario tags").
 
 Both sources go through the same code: a ``RunLog`` (written by ``cosim/closed_loop/runner.py`` for SUMO;
@@ -43,14 +43,14 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from driveirl.api import (AgentKind, Agents, EgoState, Lane, MapContext, PlannerInput, Route,
-                          Signal, Trajectory)
+from driveirl.api import (DEFAULT_HISTORY_S, AgentKind, Agents, EgoState, Lane, MapContext,
+                          PlannerInput, Route, Signal, Trajectory)
 from driveirl.geometry import interpolate_polyline, wrap_angle
 from driveirl.runlog import MODE_EXPERT, RunLog
 
 TAGS = ("straight", "right", "left", "stopped", "slow", "intersection", "close", "asv")
 
-HISTORY_S = 1.0  # [s] past given to the planner
+HISTORY_S = DEFAULT_HISTORY_S  # [s] past given to the planner (a config's history_needed_s: more)
 HISTORY_DT = 0.1  # [s] 10 Hz
 FUTURE_S = 10.0  # [s] expert future
 # tag thresholds (paper appendix)
@@ -263,7 +263,8 @@ def windows(log: RunLog, ctx: MapContext, stride_s: float = 0.5, source: str = "
             scenario_id: str = "", run_id: str = "", junctions=None,
             history_s: float = HISTORY_S, future_s: float = FUTURE_S,
             expert_only: bool = True, starts: list[int] | None = None) -> list[Demonstration]:
-    """Every admissible window of the log as a Demonstration (see ``window_starts``)."""
+    """Every admissible window of the log as a Demonstration (see ``window_starts``), its scene
+    with ``history_s`` of past; the tags always over the paper's 11 s (1 s past, 10 s future)."""
     if not isinstance(source, str) or not source:
         raise ValueError(f"source must be a non-empty name, got {source!r}")
     ks = starts if starts is not None else window_starts(log, stride_s, history_s, future_s,
@@ -271,7 +272,7 @@ def windows(log: RunLog, ctx: MapContext, stride_s: float = 0.5, source: str = "
     if not ks:
         return []
     route = route_of(log)
-    tags_all = window_tags(log, ctx, ks, junctions, history_s, future_s)
+    tags_all = window_tags(log, ctx, ks, junctions, HISTORY_S, future_s)
     return [Demonstration(source=source, scenario_id=scenario_id or run_id, t0=float(log.t[k]),
                           scene=scene_at(log, k, ctx, route, history_s),
                           expert=expert_future(log, k, future_s), tags=tags, k0=int(k),
