@@ -58,8 +58,9 @@ def test_protocol_and_stand_in_scorer_picks_best_safe():
     tr = res.trajectory
     assert tr.t[0] == pytest.approx(5.0) and tr.dt == pytest.approx(0.1)
     assert tr.x[0] == pytest.approx(50.0) and len(tr.x) == 81
-    # the chosen trajectory stops behind the car
-    assert tr.x[-1] < 75.0 - 2.25 - 2.4
+    # the chosen plan, followed for 1 s and then braked (the filter's recursive check), stops at
+    # least 1.5 m behind the car; beyond that second it is replanned
+    assert 1.5 - 1e-9 <= res.info["min_gap"] < 3.0
 
 
 def test_safety_filter_off_makes_all_eligible():

@@ -19,7 +19,7 @@ from driveirl.planning.safety import (
 )
 
 EGO_L, EGO_W = 4.8, 1.9
-D, J = 2.5, 3.5  # the filter's braking and jerk
+D, J = SafetyConfig().brake_decel, SafetyConfig().brake_jerk  # the filter's braking and jerk
 
 
 def route():
@@ -34,8 +34,11 @@ def proposals(v0, accels, x0=0.0):
 
 def stop_distance(v0):
     """Analytic distance of the modified trajectory of a constant-speed proposal: 1 s at v0,
-    a ramp 0 -> -D at jerk J, then -D to a stop."""
+    a ramp 0 -> -D at jerk J, then -D to a stop (or the stop within the ramp)."""
     tr = D / J
+    if v0 <= J * tr ** 2 / 2:  # stops before the ramp reaches -D
+        ts = (2 * v0 / J) ** 0.5
+        return v0 * 1.0 + v0 * ts - J * ts ** 3 / 6
     vr = v0 - J * tr ** 2 / 2
     return v0 * 1.0 + v0 * tr - J * tr ** 3 / 6 + vr ** 2 / (2 * D)
 
@@ -57,7 +60,7 @@ def stationary(x, y, t, **kw):
 # --------------------------------------------------------------------------- modifier
 
 def test_modifier_follows_then_brakes_with_jerk_limit():
-    p = proposals(10.0, [1.5, 0.0, -1.0, -3.0, -5.0])
+    p = proposals(10.0, [1.5, 0.0, -1.0, -D - 0.5, -5.0])
     m = modify_proposals(p)
     k1 = 10  # t = 1.0 s
     np.testing.assert_array_equal(m.xy[:, : k1 + 1], p.xy[:, : k1 + 1])

@@ -6,13 +6,22 @@ check on modified ego trajectories, where each trajectory is followed for the fi
 which firm braking is applied along the trajectory at 2.5 m/s^2, subject to a 3.5 m/s^3 jerk
 limitation."
 
-As implemented:
+As implemented, with one departure from the paper's numbers (issue 23, session 16): the ego's
+firm braking defaults to 3.5 m/s^2, as hard as the braking it assumes for every other vehicle,
+not the paper's 2.5 m/s^2 (``SafetyConfig(brake_decel=2.5)`` gives the paper's filter). With
+2.5 against 3.5 the admissible gap grows with v^2 (about 1 s x v + v^2 (1/5 - 1/7): 49 m, a 2.4 s
+time gap, at 20 m/s, where the NGSIM-calibrated human keeps about 1.6 s): measured, the
+expert-projection oracle could not follow held-out highway drivers closer than 10.9 m spacing
+RMSE. With 3.5: the shipped model 11.84 -> 3.50 m on 12 held-out highway pairs (idm_ngsim 4.89),
+NGSIM irl-test 4.926 -> 4.637 m; on paper_test's 37 paired variants 5 -> 4 takeovers (the same
+failing variants, one offroad fewer), no collision either way, Safety 0.953 both, nuPlan
++0.005 [+0.000, +0.014] (docs/training.md, "Session 16").
 
 Trajectory modifier. Each proposal is followed exactly for ``follow_time`` (1.0 s). From then
 on its acceleration is ``min(a_proposal(t), a_ramp(t))`` where the ramp starts at the
 proposal's acceleration at 1 s and falls at ``brake_jerk`` (3.5 m/s^3) until ``-brake_decel``
-(-2.5 m/s^2), then stays there. So a proposal that already brakes harder than 2.5 m/s^2 keeps
-its own (harder) braking, and every other one is brought to a firm 2.5 m/s^2 brake. Speed is
+(-3.5 m/s^2), then stays there. So a proposal that already brakes harder than that keeps
+its own (harder) braking, and every other one is brought to a firm ``brake_decel`` brake. Speed is
 integrated on the time grid (exact for piecewise-linear acceleration within a step; the ramp's
 end between two samples makes it up to ~1 cm conservative over the stop) and clamped at 0
 (stop and stay); positions and headings are interpolated along the proposal's own samples
@@ -93,7 +102,7 @@ def can_be_at_fault(v: np.ndarray, a: np.ndarray, stopped_speed: float) -> np.nd
 @dataclass(frozen=True)
 class SafetyConfig:
     follow_time: float = 1.0  # [s] the proposal is followed unchanged this long
-    brake_decel: float = 2.5  # [m/s^2] firm braking of the modified ego trajectory
+    brake_decel: float = 3.5  # [m/s^2] firm braking of the modified ego trajectory (the paper: 2.5)
     brake_jerk: float = 3.5  # [m/s^3] jerk limit on ramping the braking in
     agent_brake_decel: float = 3.5  # [m/s^2] hard braking assumed for every other vehicle
     min_gap: float = 1.5  # [m] smallest admissible distance to the track ahead
