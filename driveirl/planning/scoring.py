@@ -13,7 +13,9 @@ once:
   then, batch last (the gates are contiguous blocks). The input projections x W_ih of all
   steps are one matmul per feature before the loop. Gates use sigmoid(z) = 1 / (1 + exp(-z))
   and tanh(z) = 2 sigmoid(2 z) - 1 with the signs and factors in the weights: one exp for
-  the four gates; the cell's tanh stays np.tanh (more accurate near 0).
+  the four gates. The gates and the cell update are one compiled kernel (``_lstm_cell``,
+  ``jit.exp_inplace``'s vectorised float32 exp; the cell's tanh from exp(2 c) where |c| >= 0.625,
+  Cephes' polynomial below, so small values keep their relative accuracy).
 * Steps whose inputs are the same in every row so far (past_coupling's ego past) run on one
   row; identical proposals are scored once (exact ties stay ties: a BLAS result can depend
   on the row's position in the batch).
@@ -25,8 +27,8 @@ once:
 Supported: arch "base" with any ``FeatureConfig`` (disabled features, other lengths),
 ``input_norm``, ``attention_mask`` and ``residual`` on or off, other widths and head counts.
 ``supports(cfg)`` is False for the "monofeature_fc" and "siloed_fc" ablations: the planner
-scores those with torch. float32 like torch: differences to torch up to 9e-6 on the golden
-planner inputs (scores of magnitude ~10; torch's own float32 error is about as large); in
+scores those with torch. float32 like torch: on the tests' random features (scores of
+magnitude ~10) ours is up to 6.7e-6 off the float64 network, torch's float32 up to 5.6e-6; in
 float64 (``dtype``) it gives the float64 torch model's scores to ~1e-14. No torch import: the
 planner builds it from ``checkpoint.read_checkpoint``'s arrays.
 
