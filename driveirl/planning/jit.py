@@ -2,7 +2,7 @@
 
 The planner's hot loops are small arrays (10^4-10^5 values) passed through many numpy calls,
 each a full pass over memory with its own dispatch; numba fuses them into one pass (issue 19).
-``njit`` compiles with numba's on-disk cache (``cache=True``: a fresh process loads the
+``kernel`` compiles with numba's on-disk cache (``cache=True``: a fresh process loads the
 machine code instead of compiling, see docs/performance.md) and numpy's error model (no
 ZeroDivisionError checks, which keep a loop from vectorising). No fast-math: a kernel computes
 its formulas in IEEE arithmetic as written (no fused multiply-adds, no reassociation), so one
@@ -20,7 +20,16 @@ import math
 import numba
 import numpy as np
 
-njit = numba.njit(cache=True, error_model="numpy")
+
+
+def kernel(*signatures: str):
+    """numba.njit with these type signatures, compiled (or loaded from the on-disk cache) when
+    the module is imported, never inside a timed plan call: a lazily compiled kernel made a
+    fresh process's first plan take seconds, over the takeover monitor's planner timeout, so
+    the same run differed with and without a warm cache. Arrays of layout "A" ([:, :]) accept
+    any strides; the call sites pass the dtypes named here."""
+    return numba.njit(list(signatures), cache=True, error_model="numpy")
+
 
 _LOG2E = np.float32(1.4426950408889634)
 _LN2_HI = np.float32(0.693145751953125)  # ln 2 split in two so that n * ln2_hi is exact
@@ -29,9 +38,9 @@ _ROUND = np.float32(12582912.0)  # 1.5 * 2^23: adding and subtracting it rounds 
 _LIM = np.float32(87.0)  # exp(+-87) is still a normal float32
 
 
-@njit
+@kernel("void(float32[:, :, ::1])", "void(float64[:, :, ::1])")
 def exp_inplace(x):
-    """x[:] = exp(x) for a C-contiguous float32 array (clamped to exp(+-87)). exp(z) = 2^n exp(f), n = round(z / ln 2), |f| <= ln 2 / 2,
+    """x[:] = exp(x) for a C-contiguous 3-D float32 array (clamped to exp(+-87)). exp(z) = 2^n exp(f), n = round(z / ln 2), |f| <= ln 2 / 2,
     exp(f) by its degree-7 Taylor polynomial, 2^n assembled in the exponent bits; two passes so
     that both vectorise (the bit pattern is read back through a float32 view)."""
     xf = x.reshape(x.size)  # a view (numba reshapes only contiguous arrays)

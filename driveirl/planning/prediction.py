@@ -35,7 +35,7 @@ import numpy as np
 
 from driveirl.api import AgentKind, Agents, EgoState, MapContext
 from driveirl.geometry import project_to_polylines
-from driveirl.planning.jit import njit
+from driveirl.planning.jit import kernel
 from driveirl.planning.proposals import PredictedAgents
 
 
@@ -349,7 +349,8 @@ def _idm(g0, lead, v0, v_des, a_hi, ego_v: float, dt: float, n: int, cfg: Predic
                       float(cfg.time_headway), -float(cfg.decel_max), inv_sqrt_ab)
 
 
-@njit
+@kernel("UniTuple(float64[:, ::1], 2)(float64[:], int64[:], float64[:], float64[:], float64[:], "
+        "float64, float64, int64, float64, float64, float64, float64, float64)")
 def _idm_steps(g0, lead, v0, inv_vdes, a_hi, ego_v, dt, n, a_max, s0_min, hw, lo, inv_sqrt_ab):
     M = v0.size
     D, V = np.empty((n + 1, M)), np.empty((n + 1, M))

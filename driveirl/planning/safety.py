@@ -82,7 +82,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from driveirl.planning.ahead import ahead_gaps
-from driveirl.planning.jit import njit
+from driveirl.planning.jit import kernel
 from driveirl.planning.near import Near, near
 from driveirl.api import AgentKind
 from driveirl.planning.proposals import PredictedAgents, ProposalSet
@@ -140,7 +140,7 @@ def along_rows(sq: np.ndarray, sp: np.ndarray, xy: np.ndarray, yaw: np.ndarray,
     return out_xy, out_yaw
 
 
-@njit
+@kernel("float64(float64)")
 def _wrap(a):
     """``geometry.wrap_angle`` of one value, bit for bit."""
     y = a + np.pi
@@ -153,7 +153,8 @@ def _wrap(a):
     return y - np.pi
 
 
-@njit
+@kernel("void(float64[:, :], float64[:, :], float64[:, :, :], float64[:, :], int64[:], float64[:, :, ::1], "
+        "float64[:, ::1])")
 def _along(sq, sp, xy, yaw, rows, out_xy, out_yaw):
     R, Q = out_yaw.shape
     K = sp.shape[1]

@@ -42,7 +42,7 @@ from threadpoolctl import threadpool_limits
 
 from driveirl.planning.checkpoint import BN_EPS, ModelConfig
 from driveirl.planning.features import FeatureConfig
-from driveirl.planning.jit import exp_inplace, njit
+from driveirl.planning.jit import exp_inplace, kernel
 
 
 def limit_blas_threads(n: int) -> None:
@@ -256,7 +256,21 @@ class NumpyScorer:
         return pre
 
 
-@njit
+@kernel("float32(float32, float32)", "float64(float64, float64)")
+def _tanh(x, e2x):
+    """tanh(x) given exp(2 x): 1 - 2 / (1 + exp(2 x)) where |x| >= 0.625, and below it Cephes'
+    tanhf polynomial (x + x^3 P(x^2), accurate to float32 rounding; the first form loses the
+    relative accuracy of small values). Both are computed: a select, so that loops vectorise."""
+    z = x * x
+    small = x + x * z * ((((np.float32(-5.70498872745e-3) * z + np.float32(2.06390887954e-2)) * z
+                           - np.float32(5.37397155531e-2)) * z + np.float32(1.33314422036e-1)) * z
+                         - np.float32(3.33332819422e-1))
+    big = np.float32(1.0) - np.float32(2.0) / (np.float32(1.0) + e2x)
+    return small if abs(x) < np.float32(0.625) else big
+
+
+@kernel(*(f"void({t}[:, :, ::1], {t}[:, :, :], {t}{s}, {t}{s})" for t in ("float32", "float64")
+          for s in ("[:, :, ::1]", "[:, :, :]")))  # the state contiguous (every row), or not (one)
 def _lstm_cell(u, xz, c, h):
     """The gates and the cell update of one LSTM step, fused (one pass instead of ten numpy
     calls): u (n, 4H, b) the recurrent pre-activations, plus xz; then i, f, o = 1 / (1 + exp(u))
@@ -288,16 +302,3 @@ def _lstm_cell(u, xz, c, h):
                 x = c[k, j, r] * np.float32(2.0)
                 t = np.tanh(x) if exact else _tanh(x, e[k, j, r])
                 h[k, j, r] = t / (one + u[k, 2 * H + j, r])
-
-
-@njit
-def _tanh(x, e2x):
-    """tanh(x) given exp(2 x): 1 - 2 / (1 + exp(2 x)) where |x| >= 0.625, and below it Cephes'
-    tanhf polynomial (x + x^3 P(x^2), accurate to float32 rounding; the first form loses the
-    relative accuracy of small values). Both are computed: a select, so that loops vectorise."""
-    z = x * x
-    small = x + x * z * ((((np.float32(-5.70498872745e-3) * z + np.float32(2.06390887954e-2)) * z
-                           - np.float32(5.37397155531e-2)) * z + np.float32(1.33314422036e-1)) * z
-                         - np.float32(3.33332819422e-1))
-    big = np.float32(1.0) - np.float32(2.0) / (np.float32(1.0) + e2x)
-    return small if abs(x) < np.float32(0.625) else big

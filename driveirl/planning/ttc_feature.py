@@ -14,7 +14,7 @@ import math
 
 import numpy as np
 
-from driveirl.planning.jit import njit
+from driveirl.planning.jit import kernel
 from driveirl.planning.timegrid import grid_step, interp_weights
 
 
@@ -50,7 +50,8 @@ def ttc_seconds(tg, e_xy, e_yaw, ego_len, ego_wid, a_xy, a_yaw, a_len, a_wid, cf
                        np.asarray(w, float), sat, float(grid_step(tg)))
 
 
-@njit
+@kernel("float64(float64, float64, float64, float64, float64, float64, float64, float64, float64, float64, "
+        "float64, float64, float64[::1])")
 def _sep(ex, ey, ca, sa, hle, hwe, ax, ay, cb, sb, hlb, hwb, out):
     """Per-axis separating-axis separations (4,) [m] of the ego box (centre ex, ey, cos / sin
     ca, sa, half length / width hle, hwe) and a road-user box (ax, ay, cb, sb, hlb, hwb), on
@@ -66,7 +67,9 @@ def _sep(ex, ey, ca, sa, hle, hwe, ax, ay, cb, sb, hlb, hwb, out):
     return max(max(out[0], out[1]), max(out[2], out[3]))
 
 
-@njit
+@kernel("float64[:, ::1](float64[:], float64[:, :], float64[:, :], float64[:, :], float64[:, :], float64[:, :], "
+        "float64[:, :], float64, float64, float64[:, :], float64[:, :], float64[:, :], float64[:, :], float64[:, :], "
+        "float64[:, :], float64[:], float64[:], float64[:], int64[:], float64[:], float64, float64)")
 def _ttc_search(tg, ex, ey, ec, es, ehx, ehy, hle, hwe, ax, ay, ac, as_, ahx, ahy, hla, hwa,
                 times, i0, w, sat, dt):
     P, T = ex.shape
