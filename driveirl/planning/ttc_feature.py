@@ -44,10 +44,10 @@ def ttc_seconds(tg, e_xy, e_yaw, ego_len, ego_wid, a_xy, a_yaw, a_len, a_wid, cf
     ahx = 0.5 * (a_len[:, None] * np.abs(ac) + a_wid[:, None] * np.abs(as_)) + m  # (N, T)
     ahy = 0.5 * (a_len[:, None] * np.abs(as_) + a_wid[:, None] * np.abs(ac)) + m
     i0, w = interp_weights(tg, times)
-    return _ttc_search(np.asarray(tg, float), ex, ey, ec, es, ehx, ehy, float(hle), float(hwe),
-                       ax, ay, ac, as_, ahx, ahy, 0.5 * np.asarray(a_len, float),
-                       0.5 * np.asarray(a_wid, float), times, np.asarray(i0, np.int64),
-                       np.asarray(w, float), sat, float(grid_step(tg)))
+    f8 = [np.asarray(x, float) for x in (ex, ey, ec, es, ehx, ehy, ax, ay, ac, as_, ahx, ahy)]
+    return _ttc_search(np.asarray(tg, float), *f8[:6], float(hle), float(hwe), *f8[6:],
+                       0.5 * np.asarray(a_len, float), 0.5 * np.asarray(a_wid, float), times,
+                       np.asarray(i0, np.int64), np.asarray(w, float), sat, float(grid_step(tg)))
 
 
 @kernel("float64(float64, float64, float64, float64, float64, float64, float64, float64, float64, float64, "
