@@ -77,6 +77,11 @@ def _ttc_search(tg, ex, ey, ec, es, ehx, ehy, hle, hwe, ax, ay, ac, as_, ahx, ah
     out = np.full((P, K), sat)
     ov = np.zeros(T, np.bool_)
     s_a, s_b = np.empty(4), np.empty(4)
+
+    def sep_at(p, n, j, out):  # the separations of ego p and road user n at step j
+        return _sep(ex[p, j], ey[p, j], ec[p, j], es[p, j], hle, hwe, ax[n, j], ay[n, j],
+                    ac[n, j], as_[n, j], hla[n], hwa[n], out)
+
     for p in range(P):
         zero = np.zeros(K, np.bool_)
         for n in range(N):
@@ -86,17 +91,14 @@ def _ttc_search(tg, ex, ey, ec, es, ehx, ehy, hle, hwe, ax, ay, ac, as_, ahx, ah
                          and ax[n, j] - ahx[n, j] < ex[p, j] + ehx[p, j]
                          and ay[n, j] + ahy[n, j] > ey[p, j] - ehy[p, j]
                          and ay[n, j] - ahy[n, j] < ey[p, j] + ehy[p, j]
-                         and _sep(ex[p, j], ey[p, j], ec[p, j], es[p, j], hle, hwe, ax[n, j],
-                                  ay[n, j], ac[n, j], as_[n, j], hla[n], hwa[n], s_a) <= 0.0)
+                         and sep_at(p, n, j, s_a) <= 0.0)
                 hit = hit or ov[j]
             if not hit:
                 continue
             for j in range(1, T):  # onsets: the boxes touch once every axis has closed
                 if ov[j] and not ov[j - 1]:
-                    _sep(ex[p, j - 1], ey[p, j - 1], ec[p, j - 1], es[p, j - 1], hle, hwe,
-                         ax[n, j - 1], ay[n, j - 1], ac[n, j - 1], as_[n, j - 1], hla[n], hwa[n], s_a)
-                    _sep(ex[p, j], ey[p, j], ec[p, j], es[p, j], hle, hwe, ax[n, j], ay[n, j],
-                         ac[n, j], as_[n, j], hla[n], hwa[n], s_b)
+                    sep_at(p, n, j - 1, s_a)
+                    sep_at(p, n, j, s_b)
                     frac = 0.0
                     for i in range(4):
                         if s_a[i] > 0.0:
@@ -110,10 +112,8 @@ def _ttc_search(tg, ex, ey, ec, es, ehx, ehy, hle, hwe, ax, ay, ac, as_, ahx, ah
                 if w[k] == 0.0:
                     zero[k] = zero[k] or ov[j]
                 elif j + 1 < T and (ov[j] or ov[j + 1]):
-                    _sep(ex[p, j], ey[p, j], ec[p, j], es[p, j], hle, hwe, ax[n, j], ay[n, j],
-                         ac[n, j], as_[n, j], hla[n], hwa[n], s_a)
-                    _sep(ex[p, j + 1], ey[p, j + 1], ec[p, j + 1], es[p, j + 1], hle, hwe,
-                         ax[n, j + 1], ay[n, j + 1], ac[n, j + 1], as_[n, j + 1], hla[n], hwa[n], s_b)
+                    sep_at(p, n, j, s_a)
+                    sep_at(p, n, j + 1, s_b)
                     closed = True
                     for i in range(4):
                         closed = closed and (1.0 - w[k]) * s_a[i] + w[k] * s_b[i] <= 0.0
